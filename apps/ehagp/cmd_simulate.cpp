@@ -9,6 +9,7 @@
 #include "ehagp/io/voltage_csv.hpp"
 #include "ehagp/plant/eha_plant.hpp"
 #include "ehagp/sim/open_loop.hpp"
+#include "interrupt.hpp"
 #include "scenario_options.hpp"
 
 namespace ehagp::cli {
@@ -29,6 +30,7 @@ int simulate(const SimulateOptions& o) {
   os << "t,x,xdot,xddot,u,PL,xv\n";
   std::string line;
   OpenLoopSummary summary;
+  const auto& stop = install_interrupt_handler();
   try {
     summary = replay_open_loop(plant, s.simulation, source, [&](const OpenLoopRow& r) {
       line.clear();
@@ -38,20 +40,21 @@ int simulate(const SimulateOptions& o) {
       }
       line.back() = '\n';
       os << line;
-    });
+    }, &stop);
   } catch (const InputError&) {
     throw;
   } catch (const std::runtime_error& e) {
     throw InputError(o.input + ": " + e.what());
   }
-  out.commit();
-  std::cerr << "simulate: wrote " << summary.rows << " rows to " << o.out;
+  out.commit();  // interrupted too: every row written is a finished plant step
+  std::cerr << "simulate: " << (summary.interrupted ? "interrupted; " : "") << "wrote " << summary.rows
+            << " rows to " << o.out;
   if (summary.sqrt_clamps > 0) {
     std::cerr << " (" << summary.sqrt_clamps
               << " evaluations had Ps - sgn(xv) PL < 0: the square root was clamped at 0)";
   }
   std::cerr << "\n";
-  return kExitOk;
+  return summary.interrupted ? kExitInterrupted : kExitOk;
 }
 
 }  // namespace

@@ -14,11 +14,14 @@ namespace fs = std::filesystem;
 
 Metrics run_to_dir(const Scenario& scenario, const std::string& dir, const std::atomic<bool>& stop) {
   scenario.validate();  // before anything is created on disk
-  const ScenarioRun run = run_scenario(scenario, &stop);
   fs::create_directories(dir);
-  write_log_csv((fs::path(dir) / "log.csv").string(), run.record);
-  write_metrics_json((fs::path(dir) / "metrics.json").string(), run.metrics);
-  return run.metrics;
+  // Rows stream to log.csv.partial as the run goes; a stopped or diverged run
+  // keeps every finished tick, renamed to log.csv.
+  LogCsvWriter log((fs::path(dir) / "log.csv").string());
+  const Metrics metrics = stream_scenario(scenario, &log, &stop);
+  log.commit();
+  write_metrics_json((fs::path(dir) / "metrics.json").string(), metrics);
+  return metrics;
 }
 
 std::vector<Metrics> compare_to_dir(const Scenario& scenario, const std::string& dir, const std::atomic<bool>& stop,

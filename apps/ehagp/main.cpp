@@ -7,9 +7,12 @@
 #include "command.hpp"
 #include "ehagp/io/config_file.hpp"
 
-int main(int argc, char** argv) {
-  using namespace ehagp::cli;
-  CLI::App app{"ehagp: SMC + online GP compensation of an electrohydraulic actuator"};
+namespace {
+
+using namespace ehagp::cli;
+
+int run_command_line(int argc, char** argv) {
+  CLI::App app{"ehagp: SMC + online GP compensation of an electrohydraulic actuator", "ehagp"};
   app.require_subcommand(1, 1);
   Action action;
   add_reproduce_command(app, action);
@@ -61,4 +64,19 @@ int main(int argc, char** argv) {
     std::cerr << "ehagp: " << e.what() << "\n";
     return kExitFailure;
   }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  // Nothing escapes main(): a failure while the command line is set up (out of
+  // memory) is reported like any other run-time failure.
+  try {
+    return run_command_line(argc, argv);
+  } catch (const std::exception& e) {
+    std::cerr << "ehagp: " << e.what() << "\n";
+  } catch (...) {
+    std::cerr << "ehagp: unknown failure\n";
+  }
+  return kExitFailure;
 }

@@ -64,7 +64,11 @@ void ControllerParams::validate() const {
     }
   }
   pick<int>("gp.prior_mean", gp.prior_mean, {{"zero", 0}, {"held-input", 1}});
-  if (gp.window < 1) throw std::invalid_argument("gp.window = 0 is not allowed: it must be >= 1");
+  if (gp.window < 1 || gp.window > kMaxGpWindow) {
+    throw std::invalid_argument("gp.window = " + std::to_string(gp.window) + " is not allowed: it must be >= 1 and <= " +
+                                std::to_string(kMaxGpWindow) +
+                                " (the factor takes 8 N^2 bytes, 200 MB at the limit, and a tick about 6 ms)");
+  }
   FeatureMap check(gp.features, gp.feature_scales);
   gp.hyper.validate(check.dim(), "gp");
   try {
@@ -113,10 +117,15 @@ const OnlineGp* SmcController::gp() const noexcept {
   return &static_cast<const GpCompensator&>(*compensator_).gp();
 }
 
+OnlineGp* SmcController::gp() noexcept {
+  if (kind_ != Kind::kGp) return nullptr;
+  return &static_cast<GpCompensator&>(*compensator_).gp();
+}
+
 void SmcController::reset() noexcept {
   differentiator_->reset();
   if (jerk_differentiator_) jerk_differentiator_->reset();
-  if (kind_ == Kind::kGp) static_cast<GpCompensator&>(*compensator_).gp().clear();
+  if (OnlineGp* model = gp()) model->clear();
   has_previous_ = false;
   u_prev_ = f_hat_prev_ = xddot_prev_ = 0.0;
 }

@@ -9,55 +9,66 @@
 
 namespace ehagp {
 
-Metrics compute_metrics(const RunRecord& record, const std::string& scenario, const std::string& controller) {
+void MetricsAccumulator::on_tick(const TickRecord& r) {
+  const double e = r.x[0] - r.control.ref.position;
+  const double u = r.control.u;
+  sum_e2_ += e * e;
+  max_abs_e_ = std::max(max_abs_e_, std::abs(e));
+  if (r.t > 5.0) {
+    sum_e2_late_ += e * e;
+    ++late_;
+  }
+  if (rows_ > 0) {
+    itae_ += r.t * std::abs(e) * (r.t - prev_t_);
+    total_variation_u_ += std::abs(u - prev_u_);
+  }
+  sum_u2_ += u * u;
+  max_abs_u_ = std::max(max_abs_u_, std::abs(u));
+  const double dd = r.control.d_hat - r.d_true;
+  sum_dd2_ += dd * dd;
+  if (std::abs(dd) <= 2.0 * r.control.sigma_d) ++covered_;
+  max_kappa_ = std::max(max_kappa_, r.control.kappa);
+  prev_t_ = r.t;
+  prev_u_ = u;
+  ++rows_;
+}
+
+Metrics MetricsAccumulator::finish(const RunStatus& status, const std::string& scenario,
+                                   const std::string& controller) const {
   Metrics m;
   m.scenario = scenario;
   m.controller = controller;
-  const auto& rows = record.ticks;
-  m.ticks = rows.size();
-  double sum_e2 = 0.0, sum_e2_late = 0.0, sum_u2 = 0.0, sum_dd2 = 0.0;
-  std::uint64_t late = 0, covered = 0;
-  for (std::size_t k = 0; k < rows.size(); ++k) {
-    const TickRecord& r = rows[k];
-    const double e = r.x[0] - r.control.ref.position;
-    const double u = r.control.u;
-    sum_e2 += e * e;
-    m.max_abs_error_m = std::max(m.max_abs_error_m, std::abs(e));
-    if (r.t > 5.0) {
-      sum_e2_late += e * e;
-      ++late;
-    }
-    if (k > 0) {
-      const double dt = r.t - rows[k - 1].t;
-      m.itae += r.t * std::abs(e) * dt;
-      m.total_variation_u_V += std::abs(u - rows[k - 1].control.u);
-    }
-    sum_u2 += u * u;
-    m.max_abs_u_V = std::max(m.max_abs_u_V, std::abs(u));
-    const double dd = r.control.d_hat - r.d_true;
-    sum_dd2 += dd * dd;
-    if (std::abs(dd) <= 2.0 * r.control.sigma_d) ++covered;
-    m.max_kappa = std::max(m.max_kappa, r.control.kappa);
-  }
-  if (!rows.empty()) {
-    const auto n = static_cast<double>(rows.size());
-    m.rms_error_m = std::sqrt(sum_e2 / n);
-    m.rms_u_V = std::sqrt(sum_u2 / n);
-    m.rms_disturbance_error = std::sqrt(sum_dd2 / n);
-    m.two_sigma_coverage = static_cast<double>(covered) / n;
+  m.ticks = rows_;
+  m.max_abs_error_m = max_abs_e_;
+  m.max_abs_u_V = max_abs_u_;
+  m.max_kappa = max_kappa_;
+  m.itae = itae_;
+  m.total_variation_u_V = total_variation_u_;
+  if (rows_ > 0) {
+    const auto n = static_cast<double>(rows_);
+    m.rms_error_m = std::sqrt(sum_e2_ / n);
+    m.rms_u_V = std::sqrt(sum_u2_ / n);
+    m.rms_disturbance_error = std::sqrt(sum_dd2_ / n);
+    m.two_sigma_coverage = static_cast<double>(covered_) / n;
   }
   // A run that stopped before 5 s has no such error: NaN, written as null.
   m.rms_error_after_5s_m =
-      late > 0 ? std::sqrt(sum_e2_late / static_cast<double>(late)) : std::numeric_limits<double>::quiet_NaN();
-  m.sqrt_clamps = record.status.sqrt_clamps;
-  m.gp_repairs = record.status.gp_repairs;
-  m.saturations = record.status.saturations;
-  m.diverged = record.status.diverged;
-  m.diverged_time_s = record.status.diverged_time_s;
-  m.diverged_reason = record.status.diverged_reason;
-  m.interrupted = record.status.interrupted;
-  m.wall_time_s = record.wall_time_s;
+      late_ > 0 ? std::sqrt(sum_e2_late_ / static_cast<double>(late_)) : std::numeric_limits<double>::quiet_NaN();
+  m.sqrt_clamps = status.sqrt_clamps;
+  m.gp_repairs = status.gp_repairs;
+  m.saturations = status.saturations;
+  m.diverged = status.diverged;
+  m.diverged_time_s = status.diverged_time_s;
+  m.diverged_reason = status.diverged_reason;
+  m.interrupted = status.interrupted;
+  m.wall_time_s = status.wall_time_s;
   return m;
+}
+
+Metrics compute_metrics(const RunRecord& record, const std::string& scenario, const std::string& controller) {
+  MetricsAccumulator sums;
+  for (const TickRecord& r : record.ticks) sums.on_tick(r);
+  return sums.finish(record.status, scenario, controller);
 }
 
 std::string metrics_json(const Metrics& m) {

@@ -1,6 +1,7 @@
 #include "ehagp/io/run_output.hpp"
 
 #include <cmath>
+#include <stdexcept>
 
 #include "ehagp/io/atomic_file.hpp"
 #include "ehagp/common/number_format.hpp"
@@ -14,28 +15,36 @@ const std::string& log_csv_header() {
   return header;
 }
 
-void write_log_csv(const std::string& path, const RunRecord& record) {
-  AtomicFile file(path);
-  std::ostream& os = file.stream();
-  os << log_csv_header() << "\n";
-  std::string line;
-  for (const TickRecord& r : record.ticks) {
-    const ControlOutput& c = r.control;
-    const double values[] = {r.t,          r.x[0],           r.x[1],          r.x[2],     c.x_hat[0],
-                             c.x_hat[1],   c.x_hat[2],       c.ref.position,  c.ref.velocity,
-                             c.ref.acceleration, c.ref.jerk, r.x[0] - c.ref.position, c.s, c.u,
-                             c.d_hat,      c.sigma_d,        r.d_true,        c.label,    c.kappa,
-                             c.phi};
-    line.clear();
-    for (const double v : values) {
-      // The label of the first tick does not exist yet: an empty cell, not "nan".
-      if (std::isfinite(v)) line += shortest_double(v);
-      line += ',';
-    }
-    line += std::to_string(r.flags);
-    os << line << '\n';
+LogCsvWriter::LogCsvWriter(const std::string& path) : file_(path) {
+  file_.stream() << log_csv_header() << '\n';
+}
+
+void LogCsvWriter::on_tick(const TickRecord& r) {
+  const ControlOutput& c = r.control;
+  const double values[] = {r.t,          r.x[0],           r.x[1],          r.x[2],     c.x_hat[0],
+                           c.x_hat[1],   c.x_hat[2],       c.ref.position,  c.ref.velocity,
+                           c.ref.acceleration, c.ref.jerk, r.x[0] - c.ref.position, c.s, c.u,
+                           c.d_hat,      c.sigma_d,        r.d_true,        c.label,    c.kappa,
+                           c.phi};
+  line_.clear();
+  for (const double v : values) {
+    // The label of the first tick does not exist yet: an empty cell, not "nan".
+    if (std::isfinite(v)) line_ += shortest_double(v);
+    line_ += ',';
   }
-  file.commit();
+  line_ += std::to_string(r.flags);
+  line_ += '\n';
+  std::ostream& os = file_.stream();
+  os << line_;
+  if (!os) throw std::runtime_error(file_.path() + ": writing the log failed (disk full?)");
+}
+
+void LogCsvWriter::commit() { file_.commit(); }
+
+void write_log_csv(const std::string& path, const RunRecord& record) {
+  LogCsvWriter log(path);
+  for (const TickRecord& r : record.ticks) log.on_tick(r);
+  log.commit();
 }
 
 void write_metrics_json(const std::string& path, const Metrics& metrics) {

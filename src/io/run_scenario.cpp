@@ -4,14 +4,43 @@
 #include "ehagp/sim/closed_loop.hpp"
 
 namespace ehagp {
+namespace {
+
+struct Outcome {
+  RunStatus status;
+  Metrics metrics;
+};
+
+// Runs the scenario with each row going to the metrics and then to `rows`.
+Outcome run_into(const Scenario& scenario, TickSink* rows, const std::atomic<bool>* stop) {
+  const EhaPlant plant(scenario.plant);
+  SmcController controller(scenario.controller, scenario.trajectory, scenario.simulation.control_period_s());
+  MetricsAccumulator sums;
+  Outcome out;
+  if (rows != nullptr) {
+    TickTee both(sums, *rows);
+    out.status = run_closed_loop(plant, scenario.simulation, scenario.sensor, controller, both, stop);
+  } else {
+    out.status = run_closed_loop(plant, scenario.simulation, scenario.sensor, controller, sums, stop);
+  }
+  out.metrics = sums.finish(out.status, scenario.name, controller_name(scenario));
+  return out;
+}
+
+}  // namespace
+
+Metrics stream_scenario(const Scenario& scenario, TickSink* rows, const std::atomic<bool>* stop) {
+  scenario.validate();
+  return run_into(scenario, rows, stop).metrics;
+}
 
 ScenarioRun run_scenario(const Scenario& scenario, const std::atomic<bool>* stop) {
   scenario.validate();
-  const EhaPlant plant(scenario.plant);
-  SmcController controller(scenario.controller, scenario.trajectory, scenario.simulation.control_period_s());
   ScenarioRun run;
-  run.record = run_closed_loop(plant, scenario.simulation, scenario.sensor, controller, stop);
-  run.metrics = compute_metrics(run.record, scenario.name, controller_name(scenario));
+  TickRecorder recorder(run.record.ticks, scenario.simulation.tick_count());
+  Outcome out = run_into(scenario, &recorder, stop);
+  run.record.status = std::move(out.status);
+  run.metrics = std::move(out.metrics);
   return run;
 }
 

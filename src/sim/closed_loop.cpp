@@ -29,16 +29,15 @@ std::string divergence_reason(const State& x, double u, const DivergenceBounds& 
 
 }  // namespace
 
-RunRecord run_closed_loop(const EhaPlant& plant, const SimulationParams& sim, const SensorParams& sensor_params,
-                          SmcController& controller, const std::atomic<bool>* stop) {
+RunStatus run_closed_loop(const EhaPlant& plant, const SimulationParams& sim, const SensorParams& sensor_params,
+                          SmcController& controller, TickSink& sink, const std::atomic<bool>* stop) {
   const auto wall_start = std::chrono::steady_clock::now();
   sim.validate();
   const double tc = sim.control_period_s();
-  const auto ticks = static_cast<std::size_t>(std::floor(sim.duration_s / tc * (1.0 + 1e-12))) + 1;
+  const std::size_t ticks = sim.tick_count();
   const double b_hat = controller.b_hat();
 
-  RunRecord rec;
-  rec.ticks.reserve(ticks);
+  RunStatus status;
   PositionSensor sensor(sensor_params);
   PlantStepper stepper(plant, sim);
   PlantDiagnostics diag;
@@ -47,7 +46,7 @@ RunRecord run_closed_loop(const EhaPlant& plant, const SimulationParams& sim, co
 
   for (std::size_t k = 0; k < ticks; ++k) {
     if (stop != nullptr && stop->load(std::memory_order_relaxed)) {
-      rec.status.interrupted = true;
+      status.interrupted = true;
       break;
     }
     const double t = static_cast<double>(k) * tc;
@@ -60,8 +59,8 @@ RunRecord run_closed_loop(const EhaPlant& plant, const SimulationParams& sim, co
     const double u = row.control.u;
     row.d_true = plant.disturbance(x, u, row.control.f_hat, b_hat);  // eq. (11) at the applied u
     row.flags = row.control.flags;
-    if ((row.flags & kFlagGpRepair) != 0U) ++rec.status.gp_repairs;
-    if ((row.flags & kFlagSaturated) != 0U) ++rec.status.saturations;
+    if ((row.flags & kFlagGpRepair) != 0U) ++status.gp_repairs;
+    if ((row.flags & kFlagSaturated) != 0U) ++status.saturations;
 
     std::string reason = divergence_reason(x, u, sim.divergence);
     if (reason.empty() && k + 1 < ticks) {
@@ -71,23 +70,32 @@ RunRecord run_closed_loop(const EhaPlant& plant, const SimulationParams& sim, co
       if (diag.sqrt_clamps != clamps_before) row.flags |= kFlagSqrtClamp;
       reason = divergence_reason(x, u, sim.divergence);
       if (!reason.empty()) {
-        rec.status.diverged_time_s = t + tc;
+        status.diverged_time_s = t + tc;
       }
     } else if (!reason.empty()) {
-      rec.status.diverged_time_s = t;
+      status.diverged_time_s = t;
     }
     u_held = u;
     if (!reason.empty()) {
       row.flags |= kFlagDiverged;
-      rec.status.diverged = true;
-      rec.status.diverged_reason = reason;
-      rec.ticks.push_back(row);  // 7: the last row is kept
+      status.diverged = true;
+      status.diverged_reason = reason;
+      sink.on_tick(row);  // 7: the last row is kept
       break;
     }
-    rec.ticks.push_back(row);  // 7: record
+    sink.on_tick(row);  // 7: record
   }
-  rec.status.sqrt_clamps = diag.sqrt_clamps;
-  rec.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  status.sqrt_clamps = diag.sqrt_clamps;
+  status.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  return status;
+}
+
+RunRecord run_closed_loop(const EhaPlant& plant, const SimulationParams& sim, const SensorParams& sensor,
+                          SmcController& controller, const std::atomic<bool>* stop) {
+  sim.validate();
+  RunRecord rec;
+  TickRecorder recorder(rec.ticks, sim.tick_count());
+  rec.status = run_closed_loop(plant, sim, sensor, controller, recorder, stop);
   return rec;
 }
 

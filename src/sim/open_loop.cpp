@@ -26,7 +26,8 @@ void check_time(double t) {
 }  // namespace
 
 OpenLoopSummary replay_open_loop(const EhaPlant& plant, const SimulationParams& sim, VoltageSource& source,
-                                 const std::function<void(const OpenLoopRow&)>& sink) {
+                                 const std::function<void(const OpenLoopRow&)>& sink,
+                                 const std::atomic<bool>* stop) {
   sim.validate();
   VoltageSample current;
   if (!source.next(current)) throw std::runtime_error("the voltage input has no data rows: it needs at least one");
@@ -66,6 +67,10 @@ OpenLoopSummary replay_open_loop(const EhaPlant& plant, const SimulationParams& 
   emit(t0);
   double t = t0;
   for (std::uint64_t j = 1;; ++j) {
+    if (stop != nullptr && stop->load(std::memory_order_relaxed)) {
+      summary.interrupted = true;
+      break;
+    }
     const double t_step_end = t0 + static_cast<double>(j) * h;
     // Take in every change point before the end of this step (reading ahead as needed).
     while (has_next && next.t < t_step_end + 1e-12 * h) {

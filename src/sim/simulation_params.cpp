@@ -33,6 +33,10 @@ void SimulationParams::validate() const {
   divergence.validate();
 }
 
+std::size_t SimulationParams::tick_count() const {
+  return static_cast<std::size_t>(std::floor(duration_s / control_period_s() * (1.0 + 1e-12))) + 1;
+}
+
 int SimulationParams::substeps() const {
   return static_cast<int>(std::lround(sim_rate_hz / control_rate_hz));
 }

@@ -23,20 +23,27 @@ namespace fs = std::filesystem;
 std::vector<std::string> execute(const SweepSpec& spec, const PlannedRun& run, const SweepOptions& options,
                                  const std::atomic<bool>* stop) {
   const std::size_t metric_count = metric_columns().size();
-  ScenarioRun result;
+  const fs::path dir = fs::path(options.out_dir) / "runs" / run.id;
+  Metrics metrics;
   try {
-    result = run_scenario(scenario_for(spec, run), stop);
+    const Scenario scenario = scenario_for(spec, run);
+    if (!options.keep_logs) {
+      metrics = stream_scenario(scenario, nullptr, stop);
+    } else {
+      scenario.validate();
+      fs::create_directories(dir);
+      LogCsvWriter log((dir / "log.csv").string());  // removed again if the run is cut short
+      metrics = stream_scenario(scenario, &log, stop);
+      if (!metrics.interrupted) {
+        log.commit();
+        write_metrics_json((dir / "metrics.json").string(), metrics);
+      }
+    }
   } catch (const std::exception& e) {
     return failed_row(run, e.what(), metric_count);
   }
-  if (result.metrics.interrupted) return {};
-  if (options.keep_logs) {
-    const fs::path dir = fs::path(options.out_dir) / "runs" / run.id;
-    fs::create_directories(dir);
-    write_log_csv((dir / "log.csv").string(), result.record);
-    write_metrics_json((dir / "metrics.json").string(), result.metrics);
-  }
-  return run_row(run, result.metrics);
+  if (metrics.interrupted) return {};
+  return run_row(run, metrics);
 }
 
 unsigned job_count(unsigned requested, std::size_t runs) {

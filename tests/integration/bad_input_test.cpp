@@ -104,6 +104,7 @@ std::vector<BadInput> set_rows() {
       row("set_lengthscales_count", "gp.lengthscales=[1.0, 2.0]", {"lengthscales", "2 entries"}),
       row("set_rate_ratio", "simulation.control_rate_hz=300", {"integer"}),
       row("set_window_float", "gp.window=2.5", {"gp.window", "must be an integer"}),
+      row("set_window_huge", "gp.window=100000000", {"gp.window = 100000000", "<= 5000"}),
       row("set_stroke", "divergence.max_abs_position_m=0.1", {"divergence.max_abs_position_m"}),
   };
 }

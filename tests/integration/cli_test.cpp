@@ -318,69 +318,125 @@ bool catches_sigint(pid_t pid) {
   return false;
 }
 
-TEST_F(CliTest, SigintDuringALongRunExits130AndKeepsACompleteLog) {
-  const fs::path out = root_ / "stdout.txt";
-  const fs::path err = root_ / "stderr.txt";
+struct Interrupted {
+  int exit_code = -1;   // -1: killed by a signal, or did not stop within 20 s
+  double stop_s = 0.0;  // from SIGINT to exit
+  std::string why;      // what went wrong, for the failure message
+};
+
+// Starts ehagp ARGS in `work`, waits until it catches SIGINT (its handler is
+// installed just before the loop starts; a signal sent earlier would kill it
+// by the default action), lets it run for `run_for`, sends SIGINT and times the exit.
+Interrupted interrupt_after(const fs::path& work, const fs::path& out, const fs::path& err,
+                            const std::vector<const char*>& args, std::chrono::milliseconds run_for) {
+  Interrupted r;
   const pid_t pid = fork();
-  ASSERT_GE(pid, 0);
+  if (pid < 0) {
+    r.why = "fork failed";
+    return r;
+  }
   if (pid == 0) {
-    if (chdir(work_.c_str()) != 0) _exit(126);
+    if (chdir(work.c_str()) != 0) _exit(126);
     const int fo = open(out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
     const int fe = open(err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
     dup2(fo, 1);
     dup2(fe, 2);
-    execl(EHAGP_CLI_PATH, EHAGP_CLI_PATH, "run", "--scenario", "cobem2019-tuned", "--set",
-          "simulation.duration_s=100000", "--out", "long", static_cast<char*>(nullptr));
+    std::vector<char*> argv{const_cast<char*>(EHAGP_CLI_PATH)};
+    for (const char* a : args) argv.push_back(const_cast<char*>(a));
+    argv.push_back(nullptr);
+    execv(EHAGP_CLI_PATH, argv.data());
     _exit(127);
   }
-  // Wait until ehagp catches SIGINT (its handler is installed just before the
-  // loop starts; a signal sent earlier would kill it by the default action),
-  // then let it run a little.
   const auto started = std::chrono::steady_clock::now();
   while (!catches_sigint(pid) && std::chrono::steady_clock::now() - started < std::chrono::seconds(30)) {
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
   }
-  std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  std::this_thread::sleep_for(run_for);
   int status = 0;
-  ASSERT_EQ(waitpid(pid, &status, WNOHANG), 0) << "ehagp ended before the signal: " << slurp(err);
+  if (waitpid(pid, &status, WNOHANG) != 0) {
+    r.why = "ehagp ended before the signal: " + slurp(err);
+    return r;
+  }
   const auto sent = std::chrono::steady_clock::now();
-  ASSERT_EQ(kill(pid, SIGINT), 0);
+  kill(pid, SIGINT);
   pid_t done = 0;
   while ((done = waitpid(pid, &status, WNOHANG)) == 0 &&
          std::chrono::steady_clock::now() - sent < std::chrono::seconds(20)) {
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
   }
-  const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - sent).count();
+  r.stop_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - sent).count();
   if (done == 0) {
     kill(pid, SIGKILL);
     waitpid(pid, &status, 0);
-    FAIL() << "ehagp did not stop within 20 s of SIGINT";
+    r.why = "ehagp did not stop within 20 s of SIGINT";
+  } else if (!WIFEXITED(status)) {
+    r.why = "killed by signal " + std::to_string(WIFSIGNALED(status) ? WTERMSIG(status) : 0);
+  } else {
+    r.exit_code = WEXITSTATUS(status);
   }
-  ASSERT_TRUE(WIFEXITED(status)) << "killed by signal " << (WIFSIGNALED(status) ? WTERMSIG(status) : 0);
-  EXPECT_EQ(WEXITSTATUS(status), 130) << slurp(err);
-  EXPECT_LE(elapsed, 1.0) << "issue 6: Ctrl-C stops within one second";
-  std::cout << "[ SIGINT ] stopped " << elapsed << " s after the signal\n";
+  return r;
+}
+
+// Rows of a CSV file; every row must have the header's column count and the
+// file must end with a newline (no torn last line).
+std::size_t complete_rows(const std::string& csv) {
+  EXPECT_FALSE(csv.empty());
+  if (csv.empty()) return 0;
+  EXPECT_EQ(csv.back(), '\n');
+  const auto lines = lines_of(csv);
+  const std::size_t columns = split(lines[0]).size();
+  std::size_t bad_rows = 0;
+  for (std::size_t i = 1; i < lines.size(); ++i) bad_rows += split(lines[i]).size() == columns ? 0 : 1;
+  EXPECT_EQ(bad_rows, 0U);
+  return lines.size() - 1;
+}
+
+// A 100 000 s run (10 million ticks) stopped after 1.5 s: the rows stream to
+// log.csv.partial during the run, so stopping takes the same short time
+// however long the run has gone.
+TEST_F(CliTest, SigintDuringALongRunExits130AndKeepsACompleteLog) {
+  const fs::path err = root_ / "stderr.txt";
+  const Interrupted r = interrupt_after(
+      work_, root_ / "stdout.txt", err,
+      {"run", "--scenario", "cobem2019-tuned", "--set", "simulation.duration_s=100000", "--out", "long"},
+      std::chrono::milliseconds(1500));
+  ASSERT_TRUE(r.why.empty()) << r.why;
+  EXPECT_EQ(r.exit_code, 130) << slurp(err);
+  EXPECT_LE(r.stop_s, 1.0) << "issue 6: Ctrl-C stops within one second";
+  std::cout << "[ SIGINT ] run stopped " << r.stop_s << " s after the signal\n";
 
   const fs::path dir = work_ / "long";
   ASSERT_TRUE(fs::exists(dir / "log.csv")) << slurp(err);
   for (const auto& entry : fs::directory_iterator(dir)) {
     EXPECT_EQ(entry.path().string().find(".partial"), std::string::npos) << entry.path();
   }
-  const std::string log = slurp(dir / "log.csv");
-  ASSERT_FALSE(log.empty());
-  EXPECT_EQ(log.back(), '\n');
-  const auto lines = lines_of(log);
-  ASSERT_GE(lines.size(), 2U);
-  const std::size_t columns = split(lines[0]).size();
-  std::size_t bad_rows = 0;
-  for (std::size_t i = 1; i < lines.size(); ++i) bad_rows += split(lines[i]).size() == columns ? 0 : 1;
-  EXPECT_EQ(bad_rows, 0U);
-  std::cout << "[ SIGINT ] log.csv kept " << lines.size() - 1 << " rows\n";
+  const std::size_t rows = complete_rows(slurp(dir / "log.csv"));
+  EXPECT_GE(rows, 1U);
+  std::cout << "[ SIGINT ] log.csv kept " << rows << " rows\n";
   const std::string json = slurp(dir / "metrics.json");
   EXPECT_NE(json.find("\"interrupted\": true"), std::string::npos) << json;
-  EXPECT_NE(json.find("\"ticks\": " + std::to_string(lines.size() - 1) + ","), std::string::npos)
-      << "metrics ticks differ from the log's " << lines.size() - 1 << " rows\n" << json;
+  EXPECT_NE(json.find("\"ticks\": " + std::to_string(rows) + ","), std::string::npos)
+      << "metrics ticks differ from the log's " << rows << " rows\n" << json;
   EXPECT_NE(slurp(err).find("interrupted"), std::string::npos) << slurp(err);
+}
+
+// simulate replays a voltage held for 1e6 s (5e8 plant steps): SIGINT stops
+// it, exit 130, and the rows written so far are kept under the final name.
+TEST_F(CliTest, SigintDuringALongSimulateExits130AndKeepsTheRowsDone) {
+  write("hold.csv", "t,u\n0,1\n1000000,1\n");
+  const fs::path err = root_ / "stderr.txt";
+  const Interrupted r = interrupt_after(work_, root_ / "stdout.txt", err,
+                                        {"simulate", "--input", "hold.csv", "--out", "x.csv"},
+                                        std::chrono::milliseconds(200));
+  ASSERT_TRUE(r.why.empty()) << r.why;
+  EXPECT_EQ(r.exit_code, 130) << slurp(err);
+  EXPECT_LE(r.stop_s, 1.0) << "issue 6: Ctrl-C stops within one second";
+  std::cout << "[ SIGINT ] simulate stopped " << r.stop_s << " s after the signal\n";
+  EXPECT_FALSE(fs::exists(work_ / "x.csv.partial"));
+  const std::size_t rows = complete_rows(slurp(work_ / "x.csv"));
+  EXPECT_GE(rows, 1U);
+  EXPECT_NE(slurp(err).find("interrupted; wrote " + std::to_string(rows) + " rows"), std::string::npos)
+      << slurp(err);
 }
 
 }  // namespace

@@ -1,20 +1,20 @@
 // Soak test (issue 6): one hour of simulated closed loop -- 360 000 controller
 // ticks of cobem2019-tuned with smc-gp -- with
 //   - no divergence and finite signals throughout,
-//   - bounded memory: this binary replaces the global operator new and counts
-//     allocations and bytes; a run allocates a constant number of blocks whatever
-//     its length (the record is reserved up front; the GP window is allocated
-//     by its constructor), and the resident set grows by little more than the record,
+//   - bounded memory: the rows stream through a checking sink and nothing keeps
+//     them; this binary replaces the global operator new and counts allocations
+//     and bytes: an hour allocates the same blocks as a minute (the GP window is
+//     allocated by its constructor), and the resident set does not grow,
 //   - no drift of the GP's Cholesky factor: after 360 000 sliding updates it
 //     matches a fresh factorization of the stored window.
 
 #include <gtest/gtest.h>
 
-#include <atomic>
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <new>
+#include <string>
 #include <unistd.h>
 
 #include "ehagp/control/controller.hpp"
@@ -23,6 +23,7 @@
 #include "ehagp/io/scenario.hpp"
 #include "ehagp/plant/eha_plant.hpp"
 #include "ehagp/sim/closed_loop.hpp"
+#include "ehagp/sim/tick_sink.hpp"
 #include "support/counting_new.hpp"
 
 
@@ -63,60 +64,68 @@ Counted count_allocations(F&& f) {
   return {counter.count(), counter.bytes()};
 }
 
-void expect_healthy(const RunRecord& rec, std::size_t expected_ticks) {
-  EXPECT_FALSE(rec.status.diverged) << rec.status.diverged_reason << " at t = " << rec.status.diverged_time_s;
-  EXPECT_FALSE(rec.status.interrupted);
-  ASSERT_EQ(rec.ticks.size(), expected_ticks);
-  std::size_t non_finite = 0;
-  double max_abs_error = 0.0;
-  for (const TickRecord& r : rec.ticks) {
+// Checks each row as it streams by, keeping only counts.
+class HealthCheck final : public TickSink {
+ public:
+  void on_tick(const TickRecord& r) override {
     if (!std::isfinite(r.control.u) || !r.x.allFinite() || !std::isfinite(r.control.d_hat) ||
         !std::isfinite(r.control.sigma_d)) {
       ++non_finite;
     }
     max_abs_error = std::max(max_abs_error, std::abs(r.x[0] - r.control.ref.position));
+    last_t = r.t;
+    ++rows;
   }
-  EXPECT_EQ(non_finite, 0U);
-  EXPECT_NEAR(rec.ticks.back().t, kHourS, 1e-6);
+
+  std::size_t rows = 0;
+  std::size_t non_finite = 0;
+  double max_abs_error = 0.0;
+  double last_t = 0.0;
+};
+
+void expect_healthy(const HealthCheck& h, bool diverged, bool interrupted, const std::string& diverged_reason) {
+  EXPECT_FALSE(diverged) << diverged_reason;
+  EXPECT_FALSE(interrupted);
+  EXPECT_EQ(h.rows, kHourTicks);
+  EXPECT_EQ(h.non_finite, 0U);
+  EXPECT_NEAR(h.last_t, kHourS, 1e-6);
   // Still tracking at the end of the hour (the reference stays inside the stroke).
-  EXPECT_LT(max_abs_error, 0.05) << "max |x - x_d| over the run, m";
+  EXPECT_LT(h.max_abs_error, 0.05) << "max |x - x_d| over the run, m";
 }
 
-// run_scenario for an hour: no divergence; allocations do not grow with the run's length.
-TEST(Soak, OneHourOfSmcGpThroughRunScenario) {
-  ScenarioRun hour;
+// stream_scenario for an hour: no divergence; allocations and memory do not
+// grow with the run's length.
+TEST(Soak, OneHourOfSmcGpStreamsInConstantMemory) {
   const Scenario short_run = soak_scenario(60.0);
   const Scenario long_run = soak_scenario(kHourS);
-  ScenarioRun minute;
-  const Counted c_minute = count_allocations([&] { minute = run_scenario(short_run); });
-  minute = {};
+  HealthCheck minute_rows;
+  Metrics minute;
+  const Counted c_minute = count_allocations([&] { minute = stream_scenario(short_run, &minute_rows); });
 
+  HealthCheck hour_rows;
+  Metrics hour;
   const double rss_before = rss_mb();
-  const Counted c_hour = count_allocations([&] { hour = run_scenario(long_run); });
+  const Counted c_hour = count_allocations([&] { hour = stream_scenario(long_run, &hour_rows); });
   const double rss_after = rss_mb();
 
-  expect_healthy(hour.record, kHourTicks);
-  EXPECT_FALSE(hour.metrics.diverged);
+  expect_healthy(hour_rows, hour.diverged, hour.interrupted, hour.diverged_reason);
+  EXPECT_EQ(hour.ticks, kHourTicks);
 
-  // O(1) allocations: the hour allocates (almost) exactly as many blocks as the
-  // minute; a per-tick allocation would add about 354 000.
+  // O(1) allocations: the hour allocates (almost) exactly the blocks and bytes
+  // of the minute; a per-tick allocation would add about 354 000 blocks.
   EXPECT_LE(c_hour.allocations, c_minute.allocations + 64)
       << "a 60 s run allocates " << c_minute.allocations << " blocks, a 3600 s run " << c_hour.allocations;
-  // Bytes: the reserved record plus at most a few MiB (GP window, controller, metrics).
-  const double record_mb =
-      static_cast<double>(hour.record.ticks.capacity() * sizeof(TickRecord)) / (1024.0 * 1024.0);
   const double allocated_mb = static_cast<double>(c_hour.bytes) / (1024.0 * 1024.0);
-  EXPECT_EQ(hour.record.ticks.capacity(), kHourTicks) << "the record is reserved up front, never regrown";
-  EXPECT_LE(allocated_mb, record_mb + 16.0) << "allocated " << allocated_mb << " MiB for a " << record_mb
-                                            << " MiB record";
+  const double minute_mb = static_cast<double>(c_minute.bytes) / (1024.0 * 1024.0);
+  EXPECT_LE(allocated_mb, minute_mb + 1.0) << "allocated " << allocated_mb << " MiB in an hour, " << minute_mb
+                                           << " MiB in a minute";
   if (rss_before > 0.0 && rss_after > 0.0) {
-    EXPECT_LE(rss_after - rss_before, record_mb + 64.0)
-        << "RSS grew from " << rss_before << " to " << rss_after << " MiB (record " << record_mb << " MiB)";
+    EXPECT_LE(rss_after - rss_before, 16.0) << "RSS grew from " << rss_before << " to " << rss_after << " MiB";
   }
-  std::printf("soak: 1 h of smc-gp: %zu ticks in %.3f s wall; %ld allocations (60 s run: %ld), %.1f MiB "
-              "allocated, record %.1f MiB, RSS %.1f -> %.1f MiB\n",
-              hour.record.ticks.size(), hour.record.wall_time_s, c_hour.allocations, c_minute.allocations,
-              allocated_mb, record_mb, rss_before, rss_after);
+  std::printf("soak: 1 h of smc-gp: %zu ticks in %.3f s wall; %ld allocations, %.3f MiB (60 s run: %ld, "
+              "%.3f MiB); RSS %.1f -> %.1f MiB\n",
+              hour_rows.rows, hour.wall_time_s, c_hour.allocations, allocated_mb, c_minute.allocations, minute_mb,
+              rss_before, rss_after);
 }
 
 // The same hour through SmcController + run_closed_loop, then the GP itself:
@@ -129,13 +138,11 @@ TEST(Soak, GpFactorDoesNotDriftOverOneHour) {
   SmcController controller(s.controller, s.trajectory, s.simulation.control_period_s());
   ASSERT_NE(controller.gp(), nullptr);
 
-  const RunRecord rec = run_closed_loop(plant, s.simulation, s.sensor, controller);
-  expect_healthy(rec, kHourTicks);
+  HealthCheck rows;
+  const RunStatus status = run_closed_loop(plant, s.simulation, s.sensor, controller, rows);
+  expect_healthy(rows, status.diverged, status.interrupted, status.diverged_reason);
 
-  // check_consistency() is non-const and SmcController exposes only a const
-  // OnlineGp*; the GP object itself is not const (the controller owns it), so
-  // casting the constness away is well defined.
-  auto* gp = const_cast<OnlineGp*>(controller.gp());
+  OnlineGp* gp = controller.gp();
   EXPECT_EQ(gp->size(), gp->capacity()) << "the window is full after an hour";
   const GpDiagnostics& d = gp->diagnostics();
   EXPECT_GE(d.added, kHourTicks - 2 - gp->capacity()) << "nearly every tick adds a pair";
@@ -150,7 +157,7 @@ TEST(Soak, GpFactorDoesNotDriftOverOneHour) {
               "factor drift %.3e (relative); %llu gp repairs in the record\n",
               static_cast<unsigned long long>(d.added), static_cast<unsigned long long>(d.evicted),
               static_cast<unsigned long long>(d.jitter_repairs), static_cast<unsigned long long>(d.rejected),
-              drift, static_cast<unsigned long long>(rec.status.gp_repairs));
+              drift, static_cast<unsigned long long>(status.gp_repairs));
 }
 
 }  // namespace

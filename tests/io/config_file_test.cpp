@@ -10,6 +10,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <string>
 #include <type_traits>
 #include <unistd.h>
@@ -102,6 +103,18 @@ TEST_P(BuiltinRoundTrip, DumpLoadsBackToTheSameValues) {
     const std::string key = f.name.substr(f.name.find('.') + 1);
     EXPECT_NE(dump.find("\n" + key + " = "), std::string::npos) << f.name;
   }
+}
+
+// configs/<name>.toml is the dump of the built-in scenario, so a changed
+// default or field doc cannot leave the shipped files stale. Regenerate with
+//   ehagp config --scenario NAME --dump > configs/NAME.toml
+TEST_P(BuiltinRoundTrip, ShippedConfigFileIsTheDump) {
+  const fs::path file = fs::path(EHAGP_SOURCE_DIR) / "configs" / (GetParam() + ".toml");
+  std::ifstream in(file, std::ios::binary);
+  ASSERT_TRUE(in) << file;
+  const std::string shipped((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_EQ(shipped, dump_scenario_toml(builtin_scenario(GetParam())))
+      << file << " is stale: regenerate it with `ehagp config --scenario " << GetParam() << " --dump`";
 }
 
 INSTANTIATE_TEST_SUITE_P(AllBuiltins, BuiltinRoundTrip, ::testing::ValuesIn(builtin_scenario_names()),

@@ -55,7 +55,7 @@ RunRecord hand_record() {
   rec.status.diverged = true;
   rec.status.diverged_time_s = 8.0;
   rec.status.diverged_reason = "|x| = 3 m > divergence.max_abs_position_m = 2";
-  rec.wall_time_s = 1.25;
+  rec.status.wall_time_s = 1.25;
   return rec;
 }
 

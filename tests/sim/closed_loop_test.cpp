@@ -59,6 +59,50 @@ std::string log_text(const Scenario& s, const std::string& dir_name) {
   return slurp(path);
 }
 
+// Streaming the rows to log.csv while the run goes (what `ehagp run` does)
+// writes the same bytes, and accumulates the same metrics, as recording the
+// run in memory and writing it afterwards.
+TEST(ClosedLoop, StreamedLogAndMetricsEqualTheRecordedOnes) {
+  const Scenario s = short_scenario("cobem2019-noise", 10.0);
+  TempDir dir;
+  const std::string streamed_path = dir / "streamed.csv";
+  Metrics streamed;
+  {
+    LogCsvWriter log(streamed_path);
+    streamed = stream_scenario(s, &log);
+    EXPECT_TRUE(fs::exists(streamed_path + ".partial")) << "rows go to the partial file during the run";
+    EXPECT_FALSE(fs::exists(streamed_path));
+    log.commit();
+  }
+  EXPECT_FALSE(fs::exists(streamed_path + ".partial"));
+  const std::string recorded_path = dir / "recorded.csv";
+  const ScenarioRun recorded = run_scenario(s);
+  write_log_csv(recorded_path, recorded.record);
+  const std::string a = slurp(streamed_path);
+  ASSERT_GT(a.size(), 1000U);
+  EXPECT_TRUE(a == slurp(recorded_path)) << "the streamed log differs from the recorded one";
+  const Metrics& m = recorded.metrics;
+  EXPECT_EQ(streamed.ticks, m.ticks);
+  EXPECT_EQ(streamed.rms_error_m, m.rms_error_m);
+  EXPECT_EQ(streamed.total_variation_u_V, m.total_variation_u_V);
+  EXPECT_EQ(streamed.itae, m.itae);
+  EXPECT_EQ(streamed.two_sigma_coverage, m.two_sigma_coverage);
+  EXPECT_EQ(metrics_json(streamed).substr(0, metrics_json(streamed).find("wall_time_s")),
+            metrics_json(m).substr(0, metrics_json(m).find("wall_time_s")));
+}
+
+// A log that is never committed (an exception, a cut-short sweep run) leaves no file behind.
+TEST(ClosedLoop, UncommittedLogLeavesNoFile) {
+  TempDir dir;
+  const std::string path = dir / "log.csv";
+  {
+    LogCsvWriter log(path);
+    stream_scenario(short_scenario("cobem2019-tuned", 0.5), &log);
+  }
+  EXPECT_FALSE(fs::exists(path));
+  EXPECT_FALSE(fs::exists(path + ".partial"));
+}
+
 TEST(ClosedLoop, SameScenarioAndSeedGiveByteIdenticalLogs) {
   // The noisy scenario: the seed matters, and the GP is on.
   const Scenario s = short_scenario("cobem2019-noise", 10.0);

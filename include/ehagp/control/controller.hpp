@@ -22,8 +22,12 @@
 
 namespace ehagp {
 
+// Largest GP window: its factor takes 8 N^2 bytes (200 MB) and a tick O(N^2)
+// time (about 6 ms at 5000, within the 10 ms period of 100 Hz on a quiet core).
+inline constexpr std::size_t kMaxGpWindow = 5000;
+
 struct GpCompensatorParams {
-  std::size_t window = 100;                        // capacity N of the online data set
+  std::size_t window = 100;                        // capacity N of the online data set, 1..kMaxGpWindow
   std::string policy = "fifo";                     // window policy, see make_window_policy
   GpHyperparameters hyper;                         // sigma_eps, sigma_f, gamma (eq. 14)
   std::vector<std::string> features{"s"};          // GP input (paper: s)
@@ -91,8 +95,10 @@ class SmcController {
   const ControllerParams& params() const noexcept { return params_; }
   // The b_hat of eq. (12) in use: smc.b_hat, or the nominal model's.
   double b_hat() const noexcept { return b_hat_; }
-  // The GP of the "gp" compensator, or nullptr.
+  // The GP of the "gp" compensator, or nullptr. The non-const one is for
+  // maintenance between ticks (check_consistency, refactor), not for training.
   const OnlineGp* gp() const noexcept;
+  OnlineGp* gp() noexcept;
 
  private:
   enum class Kind { kNone, kGp, kOracle };

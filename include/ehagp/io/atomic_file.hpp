@@ -16,6 +16,7 @@ class AtomicFile {
   AtomicFile& operator=(const AtomicFile&) = delete;
 
   std::ostream& stream() { return out_; }
+  const std::string& path() const { return path_; }
   // Flushes, checks every write succeeded, and renames; throws std::runtime_error otherwise.
   void commit();
 

@@ -1,11 +1,13 @@
 #pragma once
-// Metrics of one run, computed from its record (never inside the loop), and
-// their JSON form (metrics.json; keys in SI units).
+// Metrics of one run, accumulated from its rows as they stream out of the loop
+// (constant memory, whatever the run's length), and their JSON form
+// (metrics.json; keys in SI units).
 
 #include <cstdint>
 #include <string>
 
 #include "ehagp/sim/run_record.hpp"
+#include "ehagp/sim/tick_sink.hpp"
 
 namespace ehagp {
 
@@ -33,6 +35,24 @@ struct Metrics {
   double wall_time_s = 0.0;
 };
 
+// Sums over the rows of one run, fed one tick at a time.
+class MetricsAccumulator final : public TickSink {
+ public:
+  void on_tick(const TickRecord& row) override;
+  // The metrics of the rows seen so far, with how the run ended.
+  Metrics finish(const RunStatus& status, const std::string& scenario, const std::string& controller) const;
+
+ private:
+  std::uint64_t rows_ = 0;
+  std::uint64_t late_ = 0;     // rows after t = 5 s
+  std::uint64_t covered_ = 0;  // rows with |d_hat - d_true| <= 2 sigma_d
+  double sum_e2_ = 0.0, sum_e2_late_ = 0.0, sum_u2_ = 0.0, sum_dd2_ = 0.0;
+  double max_abs_e_ = 0.0, max_abs_u_ = 0.0, max_kappa_ = 0.0;
+  double itae_ = 0.0, total_variation_u_ = 0.0;
+  double prev_t_ = 0.0, prev_u_ = 0.0;
+};
+
+// The metrics of a run kept in memory.
 Metrics compute_metrics(const RunRecord& record, const std::string& scenario, const std::string& controller);
 
 // One JSON object; a non-finite number is written as null, never as NaN.

@@ -8,15 +8,21 @@
 #include "ehagp/io/metrics.hpp"
 #include "ehagp/io/scenario.hpp"
 #include "ehagp/sim/run_record.hpp"
+#include "ehagp/sim/tick_sink.hpp"
 
 namespace ehagp {
+
+// Validates the scenario (std::invalid_argument) and runs it, sending every
+// row to `rows` (a LogCsvWriter, or nullptr) and keeping only the metrics in
+// memory: constant memory for a run of any length.
+Metrics stream_scenario(const Scenario& scenario, TickSink* rows, const std::atomic<bool>* stop = nullptr);
 
 struct ScenarioRun {
   RunRecord record;
   Metrics metrics;
 };
 
-// Validates the scenario (std::invalid_argument) and runs it.
+// The same, keeping every row in memory.
 ScenarioRun run_scenario(const Scenario& scenario, const std::atomic<bool>* stop = nullptr);
 
 }  // namespace ehagp

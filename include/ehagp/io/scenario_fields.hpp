@@ -89,7 +89,7 @@ void visit_scenario_fields(Scenario& s, Visitor&& v) {
   }
 
   GpCompensatorParams& gp = c.gp;
-  v("gp", "window", gp.window, "capacity N of the online data set, >= 1");
+  v("gp", "window", gp.window, "capacity N of the online data set, >= 1 and <= 5000");
   v("gp", "policy", gp.policy, "fifo | keep-first | least-informative");
   v("gp", "noise_std", gp.hyper.noise_std, "sigma_eps of eq. (6), m/s^3, >= 0");
   v("gp", "signal_std", gp.hyper.signal_std, "sigma_f of eq. (14), m/s^3, > 0");

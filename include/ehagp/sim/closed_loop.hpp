@@ -10,11 +10,17 @@
 #include "ehagp/sim/run_record.hpp"
 #include "ehagp/sim/sensor.hpp"
 #include "ehagp/sim/simulation_params.hpp"
+#include "ehagp/sim/tick_sink.hpp"
 
 namespace ehagp {
 
 // Runs from x = 0 at t = 0 to duration_s (both ends recorded), or until a
-// divergence bound is crossed, or until *stop becomes true.
+// divergence bound is crossed (that tick is the last row), or until *stop
+// becomes true (checked before every tick), sending each row to sink.
+RunStatus run_closed_loop(const EhaPlant& plant, const SimulationParams& sim, const SensorParams& sensor,
+                          SmcController& controller, TickSink& sink, const std::atomic<bool>* stop = nullptr);
+
+// The same run kept whole in memory.
 RunRecord run_closed_loop(const EhaPlant& plant, const SimulationParams& sim, const SensorParams& sensor,
                           SmcController& controller, const std::atomic<bool>* stop = nullptr);
 

@@ -4,6 +4,7 @@
 // voltage's change points so the hold is exact), one row per plant step.
 // Streams both ways: memory does not grow with the length of the recording.
 
+#include <atomic>
 #include <cstdint>
 #include <functional>
 
@@ -35,12 +36,15 @@ struct OpenLoopRow {
 struct OpenLoopSummary {
   std::uint64_t rows = 0;
   std::uint64_t sqrt_clamps = 0;
+  bool interrupted = false;  // *stop became true; the rows sent so far are every step done
 };
 
-// Starts from x = 0 at the first sample's time and ends at the last sample's time.
+// Starts from x = 0 at the first sample's time and ends at the last sample's
+// time, or when *stop becomes true (checked before every plant step).
 // Throws std::runtime_error for an empty source, a time that does not increase,
 // or a time beyond +-1e9 s (where t + h would round back to t).
 OpenLoopSummary replay_open_loop(const EhaPlant& plant, const SimulationParams& sim, VoltageSource& source,
-                                 const std::function<void(const OpenLoopRow&)>& sink);
+                                 const std::function<void(const OpenLoopRow&)>& sink,
+                                 const std::atomic<bool>* stop = nullptr);
 
 }  // namespace ehagp

@@ -1,6 +1,6 @@
 #pragma once
-// What one closed-loop run leaves behind: one row per controller tick and how
-// the run ended. Metrics are computed from this record, never inside the loop.
+// What one closed-loop run leaves behind: one row per controller tick (streamed
+// to a TickSink as it is made, tick_sink.hpp) and how the run ended.
 
 #include <cstdint>
 #include <string>
@@ -30,12 +30,13 @@ struct RunStatus {
   std::uint64_t sqrt_clamps = 0;
   std::uint64_t gp_repairs = 0;  // ticks whose GP pair was repaired or rejected
   std::uint64_t saturations = 0;
+  double wall_time_s = 0.0;
 };
 
+// A run kept whole in memory.
 struct RunRecord {
   std::vector<TickRecord> ticks;
   RunStatus status;
-  double wall_time_s = 0.0;
 };
 
 }  // namespace ehagp

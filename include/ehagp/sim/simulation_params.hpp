@@ -1,6 +1,7 @@
 #pragma once
 // Rates, duration, integrator and divergence bounds of the multi-rate loop.
 
+#include <cstddef>
 #include <string>
 
 namespace ehagp {
@@ -26,6 +27,8 @@ struct SimulationParams {
   int substeps() const;
   double plant_step_s() const { return 1.0 / sim_rate_hz; }
   double control_period_s() const { return 1.0 / control_rate_hz; }
+  // Controller ticks of a whole run, t = 0 and t = duration_s included.
+  std::size_t tick_count() const;
 };
 
 }  // namespace ehagp
