@@ -1,14 +1,14 @@
 #include "ehagp/estimate/high_gain_observer.hpp"
 
 #include <cmath>
-#include <limits>
 #include <utility>
 
 #include "taylor_flow.hpp"
 
 namespace ehagp {
 
-HighGainObserver::HighGainObserver(int order, double bandwidth_rad_s) : n_(order), bandwidth_(bandwidth_rad_s) {
+HighGainObserver::HighGainObserver(int order, double bandwidth_rad_s)
+    : DifferentiatorBase(order), bandwidth_(bandwidth_rad_s) {
   // Solve O v = e_n by Gaussian elimination with partial pivoting (size n+1 <= 6).
   constexpr int kSize = kMaxDifferentiatorOrder + 1;
   std::array<std::array<double, kSize + 1>, kSize> m{};
@@ -55,21 +55,7 @@ HighGainObserver::Vector HighGainObserver::gains(double tau) const noexcept {
   return k;
 }
 
-void HighGainObserver::update(double y, double tau) noexcept {
-  if (!initialized_) {
-    if (!std::isfinite(y)) {
-      ++rejected_;
-      return;
-    }
-    z_.fill(0.0);
-    z_[0] = y;
-    initialized_ = true;
-    return;
-  }
-  if (!std::isfinite(y) || !std::isfinite(tau) || tau <= 0.0) {
-    ++rejected_;
-    return;
-  }
+void HighGainObserver::advance(double y, double tau) noexcept {
   if (tau != gain_tau_) {
     gain_ = gains(tau);
     gain_tau_ = tau;
@@ -77,16 +63,6 @@ void HighGainObserver::update(double y, double tau) noexcept {
   detail::taylor_flow(z_, n_, tau);
   const double innovation = y - z_[0];
   for (int i = 0; i <= n_; ++i) z_[i] += gain_[i] * innovation;
-}
-
-double HighGainObserver::estimate(int i) const noexcept {
-  if (!initialized_ || i < 0 || i > n_) return std::numeric_limits<double>::quiet_NaN();
-  return z_[i];
-}
-
-void HighGainObserver::reset() noexcept {
-  z_.fill(0.0);
-  initialized_ = false;
 }
 
 }  // namespace ehagp

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 
 #include "ehagp/estimate/levant_coefficients.hpp"
 #include "taylor_flow.hpp"
@@ -33,7 +32,7 @@ double injection_root(int n, double a, double q) noexcept {
 
 LevantDifferentiator::LevantDifferentiator(int order, double lipschitz, LevantDiscretization discretization,
                                            int substeps)
-    : n_(order), discretization_(discretization), substeps_(substeps) {
+    : DifferentiatorBase(order), discretization_(discretization), substeps_(substeps) {
   for (int i = 0; i <= n_; ++i) {
     gain_[i] = kLevantCoefficients[n_][n_ - i] * std::pow(lipschitz, double(i + 1) / (n_ + 1));
   }
@@ -54,22 +53,7 @@ LevantDifferentiator::LevantDifferentiator(int order, double lipschitz, LevantDi
   }
 }
 
-void LevantDifferentiator::update(double y, double tau) noexcept {
-  if (!initialized_) {
-    if (!std::isfinite(y)) {
-      ++rejected_;
-      return;
-    }
-    z_.fill(0.0);
-    z_[0] = y;
-    last_y_ = y;
-    initialized_ = true;
-    return;
-  }
-  if (!std::isfinite(y) || !std::isfinite(tau) || tau <= 0.0) {
-    ++rejected_;
-    return;
-  }
+void LevantDifferentiator::advance(double y, double tau) noexcept {
   if (discretization_ == LevantDiscretization::kImplicit) {
     step_implicit(y, tau);
   } else {
@@ -127,17 +111,6 @@ void LevantDifferentiator::step_implicit(double y, double tau) noexcept {
     tau_power *= tau;
   }
   z_[0] = y + sgn * w_power * w;  // s = sgn(p) w^(n+1): row 0 solved exactly
-}
-
-double LevantDifferentiator::estimate(int i) const noexcept {
-  if (!initialized_ || i < 0 || i > n_) return std::numeric_limits<double>::quiet_NaN();
-  return z_[i];
-}
-
-void LevantDifferentiator::reset() noexcept {
-  z_.fill(0.0);
-  last_y_ = 0.0;
-  initialized_ = false;
 }
 
 }  // namespace ehagp

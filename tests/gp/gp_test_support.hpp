@@ -1,12 +1,17 @@
 #pragma once
 // Independent dense reference for the GP tests: eqs. (7a, 7b, 8, 14) written
-// out with Eigen's LLT from the pairs the test itself fed in.
+// out with Eigen's LLT from the pairs the test itself fed in; and the reader
+// of the scikit-learn reference files (tests/data/gp/lml/).
 
 #include <Eigen/Dense>
 #include <cmath>
+#include <sstream>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 #include "ehagp/gp/gp_hyperparameters.hpp"
+#include "ehagp/gp/marginal_likelihood.hpp"
 
 namespace ehagp::test {
 
@@ -43,5 +48,28 @@ struct DenseGp {
     variance = rbf(q, q, hp) - ks.dot(llt.solve(ks));
   }
 };
+
+// The numbers of a reference line "tag,v1,v2,...".
+inline std::vector<double> numbers_after_tag(const std::string& line) {
+  std::vector<double> out;
+  std::stringstream ss(line.substr(line.find(',') + 1));
+  std::string item;
+  while (std::getline(ss, item, ',')) out.push_back(std::stod(item));
+  return out;
+}
+
+// Reference "data" rows (x_1..x_dim, y) as a training set.
+inline GpTrainingSet training_set_from_rows(const std::vector<std::vector<double>>& rows, Eigen::Index dim,
+                                            const std::string& source) {
+  GpTrainingSet data;
+  data.inputs.resize(static_cast<Eigen::Index>(rows.size()), dim);
+  data.targets.resize(static_cast<Eigen::Index>(rows.size()));
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    if (rows[i].size() != static_cast<std::size_t>(dim) + 1) throw std::runtime_error("bad data row in " + source);
+    for (Eigen::Index d = 0; d < dim; ++d) data.inputs(static_cast<Eigen::Index>(i), d) = rows[i][d];
+    data.targets(static_cast<Eigen::Index>(i)) = rows[i].back();
+  }
+  return data;
+}
 
 }  // namespace ehagp::test

@@ -305,14 +305,6 @@ struct FitReference {
   double value = 0.0;
 };
 
-std::vector<double> numbers_after_tag(const std::string& line) {
-  std::vector<double> out;
-  std::stringstream ss(line.substr(line.find(',') + 1));
-  std::string item;
-  while (std::getline(ss, item, ',')) out.push_back(std::stod(item));
-  return out;
-}
-
 FitReference load_fit_reference(const fs::path& path) {
   std::ifstream in(path);
   if (!in) throw std::runtime_error("cannot open " + path.string());
@@ -320,18 +312,12 @@ FitReference load_fit_reference(const fs::path& path) {
   std::vector<double> optimum;
   std::string line;
   while (std::getline(in, line)) {
-    if (line.rfind("data,", 0) == 0) rows.push_back(numbers_after_tag(line));
-    if (line.rfind("optimum,", 0) == 0) optimum = numbers_after_tag(line);
+    if (line.rfind("data,", 0) == 0) rows.push_back(test::numbers_after_tag(line));
+    if (line.rfind("optimum,", 0) == 0) optimum = test::numbers_after_tag(line);
   }
   if (rows.empty() || optimum.size() < 4) throw std::runtime_error("incomplete reference " + path.string());
   FitReference ref;
-  const auto dim = static_cast<Eigen::Index>(rows[0].size() - 1);
-  ref.data.inputs.resize(static_cast<Eigen::Index>(rows.size()), dim);
-  ref.data.targets.resize(static_cast<Eigen::Index>(rows.size()));
-  for (std::size_t i = 0; i < rows.size(); ++i) {
-    for (Eigen::Index d = 0; d < dim; ++d) ref.data.inputs(static_cast<Eigen::Index>(i), d) = rows[i][d];
-    ref.data.targets(static_cast<Eigen::Index>(i)) = rows[i].back();
-  }
+  ref.data = test::training_set_from_rows(rows, static_cast<Eigen::Index>(rows[0].size() - 1), path.string());
   ref.theta = Eigen::Map<const Vector>(optimum.data(), static_cast<Eigen::Index>(optimum.size() - 1));
   ref.value = optimum.back();
   return ref;

@@ -181,14 +181,6 @@ struct LmlReference {
   std::vector<LmlEval> evals;
 };
 
-std::vector<double> numbers_after_tag(const std::string& line) {
-  std::vector<double> out;
-  std::stringstream ss(line.substr(line.find(',') + 1));
-  std::string item;
-  while (std::getline(ss, item, ',')) out.push_back(std::stod(item));
-  return out;
-}
-
 LmlReference load_lml_reference(const fs::path& path) {
   std::ifstream in(path);
   if (!in) throw std::runtime_error("cannot open " + path.string());
@@ -204,23 +196,17 @@ LmlReference load_lml_reference(const fs::path& path) {
       const auto eq = line.find('=');
       if (eq != std::string::npos) meta[line.substr(2, eq - 2)] = line.substr(eq + 1);
     } else if (line.rfind("data,", 0) == 0) {
-      rows.push_back(numbers_after_tag(line));
+      rows.push_back(test::numbers_after_tag(line));
     } else if (line.rfind("eval,", 0) == 0) {
-      evals.push_back(numbers_after_tag(line));
+      evals.push_back(test::numbers_after_tag(line));
     } else {
       throw std::runtime_error("unexpected line in " + path.string() + ": " + line);
     }
   }
   const auto dim = static_cast<Eigen::Index>(std::stoul(meta.at("dim")));
   const auto params = static_cast<Eigen::Index>(std::stoul(meta.at("lengthscale_count"))) + 2;
+  ref.data = test::training_set_from_rows(rows, dim, path.string());
   ref.data.prior_mean = std::stod(meta.at("prior_mean"));
-  ref.data.inputs.resize(static_cast<Eigen::Index>(rows.size()), dim);
-  ref.data.targets.resize(static_cast<Eigen::Index>(rows.size()));
-  for (std::size_t i = 0; i < rows.size(); ++i) {
-    if (rows[i].size() != static_cast<std::size_t>(dim) + 1) throw std::runtime_error("bad data row in " + path.string());
-    for (Eigen::Index d = 0; d < dim; ++d) ref.data.inputs(static_cast<Eigen::Index>(i), d) = rows[i][d];
-    ref.data.targets(static_cast<Eigen::Index>(i)) = rows[i].back();
-  }
   for (const auto& e : evals) {
     if (e.size() != static_cast<std::size_t>(2 * params + 1)) throw std::runtime_error("bad eval row in " + path.string());
     LmlEval ev;

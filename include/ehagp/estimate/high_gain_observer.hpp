@@ -11,37 +11,24 @@
 // For n = 1 this is the critically damped alpha-beta filter
 // alpha = 1 - theta^2, beta = (1 - theta)^2.
 
-#include <array>
-#include <cstdint>
-
-#include "ehagp/estimate/differentiator.hpp"
+#include "ehagp/estimate/differentiator_base.hpp"
 
 namespace ehagp {
 
-class HighGainObserver final : public Differentiator {
+class HighGainObserver final : public DifferentiatorBase {
  public:
   HighGainObserver(int order, double bandwidth_rad_s);
 
-  void update(double y, double tau) noexcept override;
-  double estimate(int i) const noexcept override;
-  int order() const noexcept override { return n_; }
-  void reset() noexcept override;
-  std::uint64_t rejected_samples() const noexcept override { return rejected_; }
-
   // Correction gains K(tau) (K_i has units 1/s^i); exposed for tests.
-  std::array<double, kMaxDifferentiatorOrder + 1> gains(double tau) const noexcept;
+  Vector gains(double tau) const noexcept;
 
  private:
-  using Vector = std::array<double, kMaxDifferentiatorOrder + 1>;
+  void advance(double y, double tau) noexcept override;
 
-  int n_;
   double bandwidth_;
   Vector ackermann_{};  // O^-1 e_n, independent of tau
-  Vector z_{};
   Vector gain_{};
   double gain_tau_ = -1.0;  // tau for which gain_ was computed
-  bool initialized_ = false;
-  std::uint64_t rejected_ = 0;
 };
 
 }  // namespace ehagp

@@ -8,41 +8,29 @@
 // with Phi(h)_{i,i+j} = h^j / j! the exact flow of the integrator chain and
 // k_i(e) = lt_{n-i} L^((i+1)/(n+1)) |e|^((n-i)/(n+1)) sgn(e).
 
-#include <array>
-#include <cstdint>
-
-#include "ehagp/estimate/differentiator.hpp"
+#include "ehagp/estimate/differentiator_base.hpp"
 
 namespace ehagp {
 
-class LevantDifferentiator final : public Differentiator {
+class LevantDifferentiator final : public DifferentiatorBase {
  public:
   // Arguments as in DifferentiatorParams (validated there).
   LevantDifferentiator(int order, double lipschitz, LevantDiscretization discretization, int substeps);
 
-  void update(double y, double tau) noexcept override;
-  double estimate(int i) const noexcept override;
-  int order() const noexcept override { return n_; }
-  void reset() noexcept override;
-  std::uint64_t rejected_samples() const noexcept override { return rejected_; }
-
  private:
-  using Vector = std::array<double, kMaxDifferentiatorOrder + 1>;
+  void advance(double y, double tau) noexcept override;
+  void restart(double y) noexcept override { last_y_ = y; }
 
   // Explicit schemes: one error e = z_0 - y_{k-1}, substeps_ steps with the injection held.
   void step_explicit(double tau) noexcept;
   // Implicit scheme: Taylor prediction, then the exact solution of the injection.
   void step_implicit(double y, double tau) noexcept;
 
-  int n_;
   LevantDiscretization discretization_;
   int substeps_;
   Vector gain_{};            // gain_[i] = lt_{n-i} L^((i+1)/(n+1))
   Vector sliding_weight_{};  // gamma_i: b_i(tau) = gamma_i tau^(n+1-i), implicit scheme
-  Vector z_{};
-  double last_y_ = 0.0;
-  bool initialized_ = false;
-  std::uint64_t rejected_ = 0;
+  double last_y_ = 0.0;  // the sample before this one
 };
 
 }  // namespace ehagp
