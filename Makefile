@@ -1,5 +1,5 @@
 # The README's two commands are `make demo` and `make test`; everything else is a helper.
-.PHONY: deps configure build test test-sanitize demo figures results experiments bench clean
+.PHONY: deps configure build test test-sanitize test-threads demo figures results experiments bench clean
 
 deps:
 	@bash scripts/install_deps.sh
@@ -17,6 +17,12 @@ test-sanitize: deps
 	@cmake --preset asan > /dev/null
 	@cmake --build --preset asan
 	@ctest --preset asan
+
+# The sweep's thread pool (jobs 1, 2, 3; resume; shards; interruption) under ThreadSanitizer.
+test-threads: deps
+	@cmake --preset tsan > /dev/null
+	@cmake --build --preset tsan
+	@TSAN_OPTIONS="halt_on_error=1 second_deadlock_stack=1" ctest --preset tsan
 
 # libFuzzer targets (clang, ASan + UBSan), FUZZ_SECONDS per target (default 60).
 fuzz: deps

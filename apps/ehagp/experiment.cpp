@@ -18,7 +18,7 @@ Metrics run_to_dir(const Scenario& scenario, const std::string& dir, const std::
   // Rows stream to log.csv.partial as the run goes; a stopped or diverged run
   // keeps every finished tick, renamed to log.csv.
   LogCsvWriter log((fs::path(dir) / "log.csv").string());
-  const Metrics metrics = stream_scenario(scenario, &log, &stop);
+  Metrics metrics = stream_scenario(scenario, &log, &stop);
   log.commit();
   write_metrics_json((fs::path(dir) / "metrics.json").string(), metrics);
   return metrics;

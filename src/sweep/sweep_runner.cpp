@@ -32,12 +32,16 @@ std::vector<std::string> execute(const SweepSpec& spec, const PlannedRun& run, c
     } else {
       scenario.validate();
       fs::create_directories(dir);
-      LogCsvWriter log((dir / "log.csv").string());  // removed again if the run is cut short
-      metrics = stream_scenario(scenario, &log, stop);
-      if (!metrics.interrupted) {
-        log.commit();
-        write_metrics_json((dir / "metrics.json").string(), metrics);
+      {
+        LogCsvWriter log((dir / "log.csv").string());  // removed again if the run is cut short
+        metrics = stream_scenario(scenario, &log, stop);
+        if (!metrics.interrupted) {
+          log.commit();
+          write_metrics_json((dir / "metrics.json").string(), metrics);
+        }
       }
+      std::error_code ignored;
+      if (metrics.interrupted) fs::remove(dir, ignored);  // the folder was created for this run only
     }
   } catch (const std::exception& e) {
     return failed_row(run, e.what(), metric_count);

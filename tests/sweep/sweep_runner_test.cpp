@@ -6,7 +6,10 @@
 
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <filesystem>
+#include <set>
+#include <string>
 
 #include "ehagp/io/errors.hpp"
 #include "ehagp/sweep/csv.hpp"
@@ -186,6 +189,35 @@ TEST(SweepRunner, InterruptionKeepsEveryFinishedRowAndResumes) {
   EXPECT_EQ(rest.resumed, r.ran);
   EXPECT_FALSE(rest.interrupted);
   expect_same(table_of(dir / "cut"), full);
+}
+
+// With --keep-logs, the runs the stop cut short leave nothing behind: every
+// runs/<id>/ folder is a finished run (a row of runs.csv) with both files.
+TEST(SweepRunner, InterruptedRunsLeaveNoPartialLogs) {
+  const auto dir = test::scratch_dir();
+  std::atomic<bool> stop{false};
+  SweepOptions o;
+  o.out_dir = (dir / "cut").string();
+  o.jobs = 2;
+  o.keep_logs = true;
+  const SweepReport r = run_sweep(spec(), o, &stop, [&](const SweepProgress& p) {
+    if (p.done == 3) stop = true;
+  });
+  EXPECT_TRUE(r.interrupted);
+  std::set<std::string> ids;
+  for (const auto& row : table_of(dir / "cut").rows) ids.insert(row[1]);
+  std::size_t folders = 0;
+  for (const auto& entry : fs::directory_iterator(dir / "cut" / "runs")) {
+    ++folders;
+    const std::string id = entry.path().filename().string();
+    EXPECT_EQ(ids.count(id), 1U) << "runs/" << id << " is not a finished run";
+    EXPECT_TRUE(fs::exists(entry.path() / "log.csv")) << id;
+    EXPECT_TRUE(fs::exists(entry.path() / "metrics.json")) << id;
+    for (const auto& file : fs::directory_iterator(entry.path())) {
+      EXPECT_NE(file.path().extension(), ".partial") << file.path();
+    }
+  }
+  EXPECT_EQ(folders, ids.size());
 }
 
 TEST(SweepRunner, FailedAndDivergedRunsAreRowsWithTheirReason) {
