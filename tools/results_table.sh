@@ -60,7 +60,7 @@ work, out = pathlib.Path(sys.argv[1]), sys.argv[2]
 variants = [v.split('|') for v in sys.argv[3:]]
 lines = ["# Results: a GP that learns the disturbance", "",
          "Produced by `tools/results_table.sh` (`make results`); every run is 90 s at 500/100 Hz.",
-         "Fitted hyperparameters come from `ehagp fit-gp` on a logged `cobem2019-tuned` run (below).", ""]
+         "Fitted hyperparameters come from `ehagp fit-gp` on a logged `cobem2019-tuned` run (below; WORK is the script's temporary folder).", ""]
 for scenario in ["cobem2019-tuned", "cobem2019-noise", "cobem2019-mismatch"]:
     lines += [f"## {scenario}", "",
               "| variant | RMS e (mm) | max abs e (mm) | RMS u (V) | TV u (V) | RMS d_hat - d | 2 sigma coverage | status |",
@@ -94,7 +94,7 @@ lines += ["## Reading the table", "",
           "  calibrated for the GP's own targets (leave-one-out coverage in the fits below).", ""]
 lines += ["## Fitted hyperparameters", ""]
 for name in ["feat-zero", "feat-held", "s-held"]:
-    lines += [f"### {name}", "", "```", (work / f"{name}.fit.txt").read_text().strip(), "```", ""]
+    lines += [f"### {name}", "", "```", (work / f"{name}.fit.txt").read_text().strip().replace(str(work), "WORK"), "```", ""]
 pathlib.Path(out).write_text("\n".join(lines) + "\n")
 print("results: wrote", out)
 PY
