@@ -50,7 +50,8 @@ bool parse_cell(std::string_view cell, double& out) {
 
 }  // namespace
 
-LogTable LogTable::read(std::istream& in, const std::string& source_name, const std::vector<std::string>& columns) {
+LogTable LogTable::read(std::istream& in, const std::string& source_name, const std::vector<std::string>& columns,
+                        std::size_t max_rows) {
   std::size_t line_number = 0;
   auto fail = [&](const std::string& what) -> void {
     throw InputError(source_name + ":" + std::to_string(line_number) + ": " + what);
@@ -96,6 +97,11 @@ LogTable LogTable::read(std::istream& in, const std::string& source_name, const 
   std::vector<double> row(header.size());
   while (next_line()) {
     if (trim(line).empty()) continue;  // blank lines (a trailing newline) are skipped
+    if (table.rows_ == max_rows) {
+      fail("more than " + std::to_string(max_rows) +
+           " data rows: the log is read into memory, so it may have at most that many (cut it, e.g. with "
+           "head -n " + std::to_string(max_rows + 1) + ")");
+    }
     const auto cells = split(line);
     if (cells.size() != header.size()) {
       fail("row has " + std::to_string(cells.size()) + " cells: the header has " + std::to_string(header.size()));

@@ -132,6 +132,22 @@ std::vector<BadInput> csv_rows() {
   };
 }
 
+// Logs read by `fit-gp` (io/log_table.hpp), and its options on a valid log.
+std::vector<BadInput> log_rows() {
+  const auto row = [](const char* name, const std::string& args, std::vector<std::string> frags) {
+    return BadInput{name, "fit-gp " + args, 2, std::move(frags)};
+  };
+  return {
+      row("log_not_a_log", "@csv_non_numeric.csv", {"@csv_non_numeric.csv:1: ", "missing column(s)", "ehagp run"}),
+      row("log_empty", "@empty.toml", {"@empty.toml:1: ", "empty"}),
+      row("log_bad_cell", "@log_bad_cell.csv", {"@log_bad_cell.csv:4: ", "column u", "\"high\"", "not a number"}),
+      row("log_missing_file", "@does_not_exist.csv", {"cannot open the log"}),
+      row("log_unknown_feature", "@log_short.csv --features s,pressure", {"--features", "pressure", "u_prev"}),
+      row("log_unknown_prior_mean", "@log_short.csv --prior-mean magic", {"--prior-mean", "zero or held-input"}),
+      row("log_max_points", "@log_short.csv --max-points 0", {"--max-points", ">= 2"}),
+  };
+}
+
 std::vector<BadInput> usage_rows() {
   return {
       {"cli_no_subcommand", "", 2, {"subcommand", "Usage"}},
@@ -148,7 +164,7 @@ std::vector<BadInput> usage_rows() {
 
 std::vector<BadInput> all_rows() {
   std::vector<BadInput> rows;
-  for (auto part : {config_rows(), set_rows(), csv_rows(), usage_rows()}) rows.insert(rows.end(), part.begin(), part.end());
+  for (auto part : {config_rows(), set_rows(), csv_rows(), log_rows(), usage_rows()}) rows.insert(rows.end(), part.begin(), part.end());
   return rows;
 }
 

@@ -11,3 +11,6 @@ target_link_libraries(io_output_test PRIVATE ehagp_io)
 # Issue 6: every committed fuzz corpus and regression input, replayed (fuzz/fuzz_entry.hpp).
 ehagp_add_test(io_fuzz_regression_test fuzz_regression_test.cpp)
 target_link_libraries(io_fuzz_regression_test PRIVATE ehagp)
+
+ehagp_add_test(io_log_table_test log_table_test.cpp)
+target_link_libraries(io_log_table_test PRIVATE ehagp_io)

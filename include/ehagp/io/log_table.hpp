@@ -18,6 +18,7 @@
 // unscaled. Pairs with a non-finite feature or label are dropped.
 
 #include <Eigen/Dense>
+#include <cstddef>
 #include <istream>
 #include <string>
 #include <string_view>
@@ -27,10 +28,15 @@
 
 namespace ehagp {
 
+// Most data rows read: the requested columns are kept in memory (at most
+// 11 x 8 B per row, 0.9 GB here; 10 million rows is a 27.8 h run at 100 Hz).
+inline constexpr std::size_t kMaxLogRows = 10'000'000;
+
 class LogTable {
  public:
-  // Throws InputError as above.
-  static LogTable read(std::istream& in, const std::string& source_name, const std::vector<std::string>& columns);
+  // Throws InputError as above, and for more than max_rows data rows.
+  static LogTable read(std::istream& in, const std::string& source_name, const std::vector<std::string>& columns,
+                       std::size_t max_rows = kMaxLogRows);
   static LogTable read_file(const std::string& path, const std::vector<std::string>& columns);
 
   std::size_t rows() const noexcept { return rows_; }
