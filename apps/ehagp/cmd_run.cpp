@@ -33,14 +33,15 @@ int exit_code(const std::vector<Metrics>& runs) {
   return kExitOk;
 }
 
-void report_stops(const std::vector<Metrics>& runs, const std::string& out) {
+// out is the folder of the run, or with per_controller the parent of one folder per controller.
+void report_stops(const std::vector<Metrics>& runs, const std::string& out, bool per_controller) {
   for (const Metrics& m : runs) {
     if (m.diverged) {
       std::cerr << m.controller << ": diverged at t = " << m.diverged_time_s << " s: " << m.diverged_reason << "\n";
     }
     if (m.interrupted) {
       std::cerr << m.controller << ": interrupted after " << m.ticks << " ticks; the log so far is in " << out
-                << "\n";
+                << (per_controller ? "/" + m.controller : std::string()) << "/log.csv\n";
     }
   }
 }
@@ -57,7 +58,7 @@ int run(const RunOptions& o) {
   const auto& stop = install_interrupt_handler();
   const std::vector<Metrics> runs{run_to_dir(s, o.out, stop)};
   std::cout << metrics_table(runs);
-  report_stops(runs, o.out);
+  report_stops(runs, o.out, false);
   std::cerr << "run: wrote " << o.out << "/log.csv and " << o.out << "/metrics.json\n";
   return exit_code(runs);
 }
@@ -67,7 +68,7 @@ int compare(const CompareOptions& o) {
   const auto& stop = install_interrupt_handler();
   const std::vector<Metrics> runs = compare_to_dir(s, o.out, stop, !o.no_figures, std::cerr);
   std::cout << metrics_table(runs);
-  report_stops(runs, o.out);
+  report_stops(runs, o.out, true);
   return exit_code(runs);
 }
 

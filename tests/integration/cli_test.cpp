@@ -417,7 +417,9 @@ TEST_F(CliTest, SigintDuringALongRunExits130AndKeepsACompleteLog) {
   EXPECT_NE(json.find("\"interrupted\": true"), std::string::npos) << json;
   EXPECT_NE(json.find("\"ticks\": " + std::to_string(rows) + ","), std::string::npos)
       << "metrics ticks differ from the log's " << rows << " rows\n" << json;
-  EXPECT_NE(slurp(err).find("interrupted"), std::string::npos) << slurp(err);
+  EXPECT_NE(slurp(err).find("interrupted after " + std::to_string(rows) + " ticks; the log so far is in long/log.csv"),
+            std::string::npos)
+      << slurp(err);
 }
 
 // simulate replays a voltage held for 1e6 s (5e8 plant steps): SIGINT stops
