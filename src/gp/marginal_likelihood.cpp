@@ -4,6 +4,7 @@
 #include <numbers>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 #include "ehagp/gp/rbf_kernel.hpp"
 
@@ -50,6 +51,26 @@ Eigen::LLT<Eigen::MatrixXd> factor(const Eigen::MatrixXd& k_f, double noise_std)
   return llt;
 }
 
+// What the likelihood and the training posterior share: the checked inputs,
+// K_f, the factor of K_y, r = y - m and alpha = K_y^-1 r (eq. 7a).
+struct SolvedSystem {
+  RbfKernel kernel;
+  Eigen::MatrixXd k_f;
+  Eigen::LLT<Eigen::MatrixXd> llt;
+  Eigen::VectorXd r;
+  Eigen::VectorXd alpha;
+};
+
+SolvedSystem solve_system(const GpTrainingSet& data, const GpHyperparameters& hp) {
+  check(data, hp);
+  RbfKernel kernel(data.dim(), hp);
+  Eigen::MatrixXd k_f = signal_covariance(data, kernel);
+  Eigen::LLT<Eigen::MatrixXd> llt = factor(k_f, hp.noise_std);
+  Eigen::VectorXd r = data.targets.array() - data.prior_mean;
+  Eigen::VectorXd alpha = llt.solve(r);
+  return {std::move(kernel), std::move(k_f), std::move(llt), std::move(r), std::move(alpha)};
+}
+
 }  // namespace
 
 Eigen::VectorXd to_log_parameters(const GpHyperparameters& hp) {
@@ -77,12 +98,8 @@ GpHyperparameters from_log_parameters(const Eigen::VectorXd& theta) {
 
 MarginalLikelihood log_marginal_likelihood(const GpTrainingSet& data, const GpHyperparameters& hp,
                                            bool with_gradient) {
-  check(data, hp);
-  const RbfKernel kernel(data.dim(), hp);
-  const Eigen::MatrixXd k_f = signal_covariance(data, kernel);
-  const Eigen::LLT<Eigen::MatrixXd> llt = factor(k_f, hp.noise_std);
-  const Eigen::VectorXd r = data.targets.array() - data.prior_mean;
-  const Eigen::VectorXd alpha = llt.solve(r);
+  const SolvedSystem sys = solve_system(data, hp);
+  const auto& [kernel, k_f, llt, r, alpha] = sys;
   const auto n = static_cast<double>(data.size());
 
   MarginalLikelihood out;
@@ -116,14 +133,10 @@ MarginalLikelihood log_marginal_likelihood(const GpTrainingSet& data, const GpHy
 }
 
 TrainingPosterior training_posterior(const GpTrainingSet& data, const GpHyperparameters& hp) {
-  check(data, hp);
-  const RbfKernel kernel(data.dim(), hp);
-  const Eigen::MatrixXd k_f = signal_covariance(data, kernel);
-  const Eigen::LLT<Eigen::MatrixXd> llt = factor(k_f, hp.noise_std);
-  const Eigen::VectorXd r = data.targets.array() - data.prior_mean;
-  const Eigen::VectorXd alpha = llt.solve(r);
-  const Eigen::Index size = r.size();
-  const Eigen::MatrixXd k_inv = llt.solve(Eigen::MatrixXd::Identity(size, size));
+  const SolvedSystem sys = solve_system(data, hp);
+  const Eigen::VectorXd& alpha = sys.alpha;
+  const Eigen::Index size = alpha.size();
+  const Eigen::MatrixXd k_inv = sys.llt.solve(Eigen::MatrixXd::Identity(size, size));
 
   // Eqs. (7a, 7b) at the training inputs, with K_f = K_y - s^2 I so that no large
   // terms cancel when sigma_f >> sigma_eps: K_f alpha = r - s^2 alpha and

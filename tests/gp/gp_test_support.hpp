@@ -8,6 +8,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "ehagp/gp/gp_hyperparameters.hpp"
@@ -48,6 +49,15 @@ struct DenseGp {
     variance = rbf(q, q, hp) - ks.dot(llt.solve(ks));
   }
 };
+
+// sigma_f, the lengthscales, sigma_eps.
+inline GpHyperparameters hyperparameters(double signal, std::vector<double> lengthscales, double noise) {
+  GpHyperparameters hp;
+  hp.signal_std = signal;
+  hp.lengthscales = std::move(lengthscales);
+  hp.noise_std = noise;
+  return hp;
+}
 
 // The numbers of a reference line "tag,v1,v2,...".
 inline std::vector<double> numbers_after_tag(const std::string& line) {

@@ -169,16 +169,8 @@ void expect_recovers(const GpHyperparameters& truth, const GpFitResult& fit) {
   EXPECT_TRUE((theta.array() < to_log_parameters(fit.bounds.upper).array()).all());
 }
 
-GpHyperparameters truth_of(double signal, std::vector<double> lengthscales, double noise) {
-  GpHyperparameters hp;
-  hp.signal_std = signal;
-  hp.lengthscales = std::move(lengthscales);
-  hp.noise_std = noise;
-  return hp;
-}
-
 TEST(HyperparameterFit, RecoversKnownHyperparametersD1) {
-  const GpHyperparameters truth = truth_of(1.5, {0.8}, 0.3);
+  const GpHyperparameters truth = test::hyperparameters(1.5, {0.8}, 0.3);
   const GpTrainingSet data = draw_from_gp(truth, 300, 1, 0.0, 20.0, 11);
   GpFitOptions options;
   options.restarts = 2;
@@ -189,7 +181,7 @@ TEST(HyperparameterFit, RecoversKnownHyperparametersD1) {
 }
 
 TEST(HyperparameterFit, RecoversKnownHyperparametersD2Ard) {
-  const GpHyperparameters truth = truth_of(1.5, {0.7, 2.0}, 0.3);
+  const GpHyperparameters truth = test::hyperparameters(1.5, {0.7, 2.0}, 0.3);
   const GpTrainingSet data = draw_from_gp(truth, 300, 2, -3.0, 3.0, 12);
   GpFitOptions options;
   options.restarts = 2;
@@ -200,7 +192,7 @@ TEST(HyperparameterFit, RecoversKnownHyperparametersD2Ard) {
 
 TEST(HyperparameterFit, IrrelevantInputGetsALongLengthscale) {
   // y depends on input 0 only: the ARD lengthscale of input 1 grows to (or toward) its upper bound.
-  const GpHyperparameters truth = truth_of(1.0, {0.5}, 0.1);
+  const GpHyperparameters truth = test::hyperparameters(1.0, {0.5}, 0.1);
   GpTrainingSet one = draw_from_gp(truth, 120, 1, -2.0, 2.0, 13);
   GpTrainingSet data = one;
   data.inputs.conservativeResize(Eigen::NoChange, 2);
@@ -214,7 +206,7 @@ TEST(HyperparameterFit, IrrelevantInputGetsALongLengthscale) {
 }
 
 TEST(HyperparameterFit, IsotropicFitHasOneLengthscale) {
-  const GpHyperparameters truth = truth_of(1.0, {0.6}, 0.2);
+  const GpHyperparameters truth = test::hyperparameters(1.0, {0.6}, 0.2);
   const GpTrainingSet data = draw_from_gp(truth, 100, 2, -2.0, 2.0, 15);
   GpFitOptions options;
   options.ard = false;
@@ -226,7 +218,7 @@ TEST(HyperparameterFit, IsotropicFitHasOneLengthscale) {
 }
 
 TEST(HyperparameterFit, RestartsAreDeterministicAndReported) {
-  const GpTrainingSet data = draw_from_gp(truth_of(1.0, {0.5}, 0.2), 60, 1, -2.0, 2.0, 16);
+  const GpTrainingSet data = draw_from_gp(test::hyperparameters(1.0, {0.5}, 0.2), 60, 1, -2.0, 2.0, 16);
   GpFitOptions options;
   options.restarts = 4;
   options.seed = 99;
@@ -251,7 +243,7 @@ TEST(HyperparameterFit, RestartsAreDeterministicAndReported) {
 }
 
 TEST(HyperparameterFit, ScreenedRestartsEndAtTheSameMaximum) {
-  const GpTrainingSet data = draw_from_gp(truth_of(1.0, {0.6, 1.5}, 0.2), 200, 2, -2.0, 2.0, 19);
+  const GpTrainingSet data = draw_from_gp(test::hyperparameters(1.0, {0.6, 1.5}, 0.2), 200, 2, -2.0, 2.0, 19);
   GpFitOptions full, screened;
   full.restarts = screened.restarts = 3;
   full.screening_points = 0;
@@ -268,11 +260,11 @@ TEST(HyperparameterFit, ScreenedRestartsEndAtTheSameMaximum) {
 }
 
 TEST(HyperparameterFit, HonoursGivenBounds) {
-  const GpTrainingSet data = draw_from_gp(truth_of(1.0, {0.5}, 0.3), 80, 1, -2.0, 2.0, 17);
+  const GpTrainingSet data = draw_from_gp(test::hyperparameters(1.0, {0.5}, 0.3), 80, 1, -2.0, 2.0, 17);
   GpFitOptions options;
   options.use_bounds = true;
-  options.bounds.lower = truth_of(0.1, {0.05}, 0.5);  // noise at least 0.5, above the truth
-  options.bounds.upper = truth_of(10.0, {5.0}, 2.0);
+  options.bounds.lower = test::hyperparameters(0.1, {0.05}, 0.5);  // noise at least 0.5, above the truth
+  options.bounds.upper = test::hyperparameters(10.0, {5.0}, 2.0);
   options.restarts = 2;
   const GpFitResult fit = fit_hyperparameters(data, options);
   EXPECT_EQ(fit.hyperparameters.noise_std, 0.5);
@@ -280,7 +272,7 @@ TEST(HyperparameterFit, HonoursGivenBounds) {
 }
 
 TEST(HyperparameterFit, RejectsBadInput) {
-  GpTrainingSet data = draw_from_gp(truth_of(1.0, {0.5}, 0.3), 10, 2, -2.0, 2.0, 18);
+  GpTrainingSet data = draw_from_gp(test::hyperparameters(1.0, {0.5}, 0.3), 10, 2, -2.0, 2.0, 18);
   GpFitOptions zero;
   zero.restarts = 0;
   EXPECT_THROW(fit_hyperparameters(data, zero), std::invalid_argument);
@@ -292,8 +284,8 @@ TEST(HyperparameterFit, RejectsBadInput) {
   EXPECT_THROW(fit_hyperparameters(constant_input), std::invalid_argument);
   GpFitOptions wrong_bounds;
   wrong_bounds.use_bounds = true;
-  wrong_bounds.bounds.lower = truth_of(0.1, {0.1}, 0.1);  // 1 lengthscale for an ARD fit in D = 2
-  wrong_bounds.bounds.upper = truth_of(1.0, {1.0}, 1.0);
+  wrong_bounds.bounds.lower = test::hyperparameters(0.1, {0.1}, 0.1);  // 1 lengthscale for an ARD fit in D = 2
+  wrong_bounds.bounds.upper = test::hyperparameters(1.0, {1.0}, 1.0);
   EXPECT_THROW(fit_hyperparameters(data, wrong_bounds), std::invalid_argument);
 }
 

@@ -47,14 +47,6 @@ GpTrainingSet random_set(std::size_t n, std::size_t dim, unsigned seed, double p
   return data;
 }
 
-GpHyperparameters hyper(double signal, std::vector<double> lengthscales, double noise) {
-  GpHyperparameters hp;
-  hp.signal_std = signal;
-  hp.lengthscales = std::move(lengthscales);
-  hp.noise_std = noise;
-  return hp;
-}
-
 // Central differences of the value in theta, step h.
 void expect_gradient_matches_differences(const GpTrainingSet& data, const GpHyperparameters& hp) {
   const Eigen::VectorXd theta = to_log_parameters(hp);
@@ -72,19 +64,19 @@ void expect_gradient_matches_differences(const GpTrainingSet& data, const GpHype
 
 TEST(MarginalLikelihood, GradientMatchesFiniteDifferencesD1) {
   const GpTrainingSet data = random_set(30, 1, 1);
-  expect_gradient_matches_differences(data, hyper(1.3, {0.7}, 0.2));
-  expect_gradient_matches_differences(data, hyper(0.4, {3.0}, 0.8));
+  expect_gradient_matches_differences(data, test::hyperparameters(1.3, {0.7}, 0.2));
+  expect_gradient_matches_differences(data, test::hyperparameters(0.4, {3.0}, 0.8));
 }
 
 TEST(MarginalLikelihood, GradientMatchesFiniteDifferencesD3Ard) {
   const GpTrainingSet data = random_set(40, 3, 2);
-  expect_gradient_matches_differences(data, hyper(1.1, {0.6, 1.7, 4.0}, 0.15));
-  expect_gradient_matches_differences(data, hyper(2.0, {0.3, 0.9, 1.2}, 0.5));
+  expect_gradient_matches_differences(data, test::hyperparameters(1.1, {0.6, 1.7, 4.0}, 0.15));
+  expect_gradient_matches_differences(data, test::hyperparameters(2.0, {0.3, 0.9, 1.2}, 0.5));
 }
 
 TEST(MarginalLikelihood, GradientMatchesFiniteDifferencesD3IsotropicWithPriorMean) {
   const GpTrainingSet data = random_set(40, 3, 3, 2.5);
-  expect_gradient_matches_differences(data, hyper(1.5, {1.1}, 0.3));
+  expect_gradient_matches_differences(data, test::hyperparameters(1.5, {1.1}, 0.3));
 }
 
 TEST(MarginalLikelihood, PriorMeanIsSubtracted) {
@@ -92,7 +84,7 @@ TEST(MarginalLikelihood, PriorMeanIsSubtracted) {
   const GpTrainingSet plain = shifted;
   shifted.targets.array() += 3.0;
   shifted.prior_mean = 3.0;
-  const GpHyperparameters hp = hyper(1.0, {0.8, 1.4}, 0.2);
+  const GpHyperparameters hp = test::hyperparameters(1.0, {0.8, 1.4}, 0.2);
   EXPECT_NEAR(log_marginal_likelihood(shifted, hp).value, log_marginal_likelihood(plain, hp).value, 1e-10);
   shifted.prior_mean = 0.0;
   EXPECT_LT(log_marginal_likelihood(shifted, hp).value, log_marginal_likelihood(plain, hp).value - 10.0);
@@ -104,11 +96,11 @@ TEST(MarginalLikelihood, SinglePointHasTheGaussianDensity) {
   data.targets = Eigen::VectorXd::Constant(1, 1.2);
   const double var = 2.0 * 2.0 + 0.5 * 0.5;  // sigma_f^2 + sigma_eps^2
   const double expected = -0.5 * 1.2 * 1.2 / var - 0.5 * std::log(2.0 * M_PI * var);
-  EXPECT_NEAR(log_marginal_likelihood(data, hyper(2.0, {1.0}, 0.5)).value, expected, 1e-14);
+  EXPECT_NEAR(log_marginal_likelihood(data, test::hyperparameters(2.0, {1.0}, 0.5)).value, expected, 1e-14);
 }
 
 TEST(MarginalLikelihood, LogParametersRoundTrip) {
-  const GpHyperparameters hp = hyper(1.7, {0.2, 3.0}, 0.05);
+  const GpHyperparameters hp = test::hyperparameters(1.7, {0.2, 3.0}, 0.05);
   const Eigen::VectorXd theta = to_log_parameters(hp);
   ASSERT_EQ(theta.size(), 4);
   EXPECT_DOUBLE_EQ(theta(0), std::log(1.7));
@@ -124,25 +116,25 @@ TEST(MarginalLikelihood, LogParametersRoundTrip) {
 
 TEST(MarginalLikelihood, RejectsBadInput) {
   const GpTrainingSet data = random_set(5, 2, 5);
-  EXPECT_THROW(log_marginal_likelihood(GpTrainingSet{}, hyper(1.0, {1.0}, 0.1)), std::invalid_argument);
-  EXPECT_THROW(log_marginal_likelihood(data, hyper(1.0, {1.0}, 0.0)), std::invalid_argument);
-  EXPECT_THROW(log_marginal_likelihood(data, hyper(1.0, {1.0, 1.0, 1.0}, 0.1)), std::invalid_argument);
+  EXPECT_THROW(log_marginal_likelihood(GpTrainingSet{}, test::hyperparameters(1.0, {1.0}, 0.1)), std::invalid_argument);
+  EXPECT_THROW(log_marginal_likelihood(data, test::hyperparameters(1.0, {1.0}, 0.0)), std::invalid_argument);
+  EXPECT_THROW(log_marginal_likelihood(data, test::hyperparameters(1.0, {1.0, 1.0, 1.0}, 0.1)), std::invalid_argument);
   GpTrainingSet short_targets = data;
   short_targets.targets.conservativeResize(4);
-  EXPECT_THROW(log_marginal_likelihood(short_targets, hyper(1.0, {1.0}, 0.1)), std::invalid_argument);
+  EXPECT_THROW(log_marginal_likelihood(short_targets, test::hyperparameters(1.0, {1.0}, 0.1)), std::invalid_argument);
   GpTrainingSet nan_input = data;
   nan_input.inputs(2, 1) = std::nan("");
-  EXPECT_THROW(log_marginal_likelihood(nan_input, hyper(1.0, {1.0}, 0.1)), std::invalid_argument);
+  EXPECT_THROW(log_marginal_likelihood(nan_input, test::hyperparameters(1.0, {1.0}, 0.1)), std::invalid_argument);
   // Two equal inputs and a noise whose square underflows: K_y is singular.
   GpTrainingSet twins;
   twins.inputs = GpInputMatrix::Constant(2, 1, 0.5);
   twins.targets = Eigen::VectorXd::Constant(2, 1.0);
-  EXPECT_THROW(log_marginal_likelihood(twins, hyper(1.0, {1.0}, 1e-200)), std::domain_error);
+  EXPECT_THROW(log_marginal_likelihood(twins, test::hyperparameters(1.0, {1.0}, 1e-200)), std::domain_error);
 }
 
 TEST(TrainingPosterior, MatchesDenseRefits) {
   const GpTrainingSet data = random_set(12, 2, 6, 0.7);
-  const GpHyperparameters hp = hyper(1.2, {0.9, 1.6}, 0.25);
+  const GpHyperparameters hp = test::hyperparameters(1.2, {0.9, 1.6}, 0.25);
   const TrainingPosterior post = training_posterior(data, hp);
   auto dense_on = [&](std::size_t skip) {
     test::DenseGp gp;
