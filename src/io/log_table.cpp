@@ -1,12 +1,12 @@
 #include "ehagp/io/log_table.hpp"
 
-#include <charconv>
 #include <cmath>
 #include <fstream>
 #include <limits>
 #include <stdexcept>
 
 #include "ehagp/control/gp_features.hpp"
+#include "ehagp/io/csv_cells.hpp"
 #include "ehagp/io/errors.hpp"
 
 namespace ehagp {
@@ -14,19 +14,12 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-std::string_view trim(std::string_view s) {
-  const auto b = s.find_first_not_of(" \t\r");
-  if (b == std::string_view::npos) return {};
-  const auto e = s.find_last_not_of(" \t\r");
-  return s.substr(b, e - b + 1);
-}
-
 std::vector<std::string_view> split(std::string_view line) {
   std::vector<std::string_view> cells;
   std::size_t start = 0;
   for (;;) {
     const auto comma = line.find(',', start);
-    cells.push_back(trim(line.substr(start, comma == std::string_view::npos ? std::string_view::npos : comma - start)));
+    cells.push_back(trim_cell(line.substr(start, comma == std::string_view::npos ? std::string_view::npos : comma - start)));
     if (comma == std::string_view::npos) return cells;
     start = comma + 1;
   }
@@ -44,8 +37,7 @@ bool parse_cell(std::string_view cell, double& out) {
     out = kNaN;
     return true;
   }
-  const auto [end, ec] = std::from_chars(cell.data(), cell.data() + cell.size(), out);
-  return ec == std::errc() && end == cell.data() + cell.size();
+  return parse_number(cell, out);
 }
 
 }  // namespace
@@ -68,7 +60,7 @@ LogTable LogTable::read(std::istream& in, const std::string& source_name, const 
     line_number = 1;
     fail("the file is empty: expected a header line of column names (a log.csv written by `ehagp run`)");
   }
-  if (line.rfind("\xEF\xBB\xBF", 0) == 0) line.erase(0, 3);  // UTF-8 byte-order mark
+  strip_byte_order_mark(line);
   std::vector<std::string> header;
   for (const auto cell : split(line)) {
     if (cell.empty()) fail("the header has an empty column name");
@@ -96,7 +88,7 @@ LogTable LogTable::read(std::istream& in, const std::string& source_name, const 
 
   std::vector<double> row(header.size());
   while (next_line()) {
-    if (trim(line).empty()) continue;  // blank lines (a trailing newline) are skipped
+    if (trim_cell(line).empty()) continue;  // blank lines (a trailing newline) are skipped
     if (table.rows_ == max_rows) {
       fail("more than " + std::to_string(max_rows) +
            " data rows: the log is read into memory, so it may have at most that many (cut it, e.g. with "

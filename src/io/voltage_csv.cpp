@@ -1,8 +1,8 @@
 #include "ehagp/io/voltage_csv.hpp"
 
+#include "ehagp/io/csv_cells.hpp"
 #include "ehagp/io/errors.hpp"
 
-#include <charconv>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -12,12 +12,7 @@ namespace {
 
 constexpr std::size_t kMaxLineLength = 4096;
 
-std::string trim(const std::string& s) {
-  const auto b = s.find_first_not_of(" \t\r");
-  if (b == std::string::npos) return {};
-  const auto e = s.find_last_not_of(" \t\r");
-  return s.substr(b, e - b + 1);
-}
+std::string trim(const std::string& s) { return std::string(trim_cell(s)); }
 
 }  // namespace
 
@@ -63,7 +58,7 @@ void CsvVoltageSource::read_header() {
     line_ = 1;
     fail("the file is empty: expected the header t,u");
   }
-  if (line.rfind("\xEF\xBB\xBF", 0) == 0) line.erase(0, 3);  // UTF-8 byte-order mark
+  strip_byte_order_mark(line);
   const auto comma = line.find(',');
   const std::string a = trim(line.substr(0, comma));
   const std::string b = comma == std::string::npos ? "" : trim(line.substr(comma + 1));
@@ -82,10 +77,7 @@ bool CsvVoltageSource::next(VoltageSample& out) {
     double values[2] = {0.0, 0.0};
     const std::string cells[2] = {trim(row.substr(0, comma)), trim(row.substr(comma + 1))};
     for (int i = 0; i < 2; ++i) {
-      const char* first = cells[i].data();
-      const char* last = first + cells[i].size();
-      const auto res = std::from_chars(first, last, values[i]);
-      if (cells[i].empty() || res.ec != std::errc() || res.ptr != last) {
+      if (!parse_number(cells[i], values[i])) {
         fail(std::string(i == 0 ? "t" : "u") + " = \"" + cells[i] + "\" is not a number");
       }
       if (!std::isfinite(values[i])) {
