@@ -9,22 +9,28 @@
 namespace ehagp {
 namespace {
 
-// Returns an empty string while the run is inside the bounds, else why not.
-std::string divergence_reason(const State& x, double u, const DivergenceBounds& b) {
+// The parts streamed into one message, numbers with 6 significant digits.
+template <class... Parts>
+std::string message(const Parts&... parts) {
   std::ostringstream os;
   os.precision(6);
-  if (!x.allFinite()) {
-    os << "non-finite state [" << x[0] << ", " << x[1] << ", " << x[2] << "]";
-  } else if (!std::isfinite(u)) {
-    os << "non-finite control u = " << u;
-  } else if (std::abs(x[0]) > b.max_abs_position_m) {
-    os << "|x| = " << std::abs(x[0]) << " m > divergence.max_abs_position_m = " << b.max_abs_position_m;
-  } else if (std::abs(x[1]) > b.max_abs_velocity_m_s) {
-    os << "|x'| = " << std::abs(x[1]) << " m/s > divergence.max_abs_velocity_m_s = " << b.max_abs_velocity_m_s;
-  } else if (std::abs(u) > b.max_abs_u_V) {
-    os << "|u| = " << std::abs(u) << " V > divergence.max_abs_u_V = " << b.max_abs_u_V;
-  }
+  (os << ... << parts);
   return os.str();
+}
+
+// Returns an empty string while the run is inside the bounds, else why not.
+// Called twice per tick: nothing is formatted (no stream built) unless a bound is crossed.
+std::string divergence_reason(const State& x, double u, const DivergenceBounds& b) {
+  if (!x.allFinite()) return message("non-finite state [", x[0], ", ", x[1], ", ", x[2], "]");
+  if (!std::isfinite(u)) return message("non-finite control u = ", u);
+  if (std::abs(x[0]) > b.max_abs_position_m) {
+    return message("|x| = ", std::abs(x[0]), " m > divergence.max_abs_position_m = ", b.max_abs_position_m);
+  }
+  if (std::abs(x[1]) > b.max_abs_velocity_m_s) {
+    return message("|x'| = ", std::abs(x[1]), " m/s > divergence.max_abs_velocity_m_s = ", b.max_abs_velocity_m_s);
+  }
+  if (std::abs(u) > b.max_abs_u_V) return message("|u| = ", std::abs(u), " V > divergence.max_abs_u_V = ", b.max_abs_u_V);
+  return {};
 }
 
 }  // namespace
