@@ -8,6 +8,8 @@ packages=(
   build-essential cmake make g++ pkg-config
   libeigen3-dev libtomlplusplus-dev libcli11-dev libsundials-dev
   libgtest-dev libgmock-dev libbenchmark-dev
+  nlohmann-json3-dev libfmt-dev libceres-dev libnlopt-cxx-dev
+  pybind11-dev python3-pybind11 python3-pytest python3-dask python3-distributed
   python3-numpy python3-sklearn python3-matplotlib
   clang libclang-rt-14-dev clang-tidy cppcheck
 )
