@@ -8,7 +8,7 @@
 #include <chrono>
 #include <vector>
 
-#include "ehagp/io/run_scenario.hpp"
+#include "ehagp/scenario/run_scenario.hpp"
 #include "ehagp/plant/eha_plant.hpp"
 #include "ehagp/sim/run_record.hpp"
 

@@ -24,7 +24,7 @@
 
 #include "ehagp/io/config_file.hpp"
 #include "ehagp/io/errors.hpp"
-#include "ehagp/io/scenario.hpp"
+#include "ehagp/scenario/scenario.hpp"
 #include "ehagp/io/voltage_csv.hpp"
 #include "ehagp/plant/eha_plant.hpp"
 #include "ehagp/sim/open_loop.hpp"

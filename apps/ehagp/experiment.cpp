@@ -7,7 +7,7 @@
 #include <sstream>
 
 #include "ehagp/io/run_output.hpp"
-#include "ehagp/io/run_scenario.hpp"
+#include "ehagp/scenario/run_scenario.hpp"
 
 namespace ehagp::cli {
 namespace fs = std::filesystem;

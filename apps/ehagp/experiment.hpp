@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "ehagp/io/metrics.hpp"
-#include "ehagp/io/scenario.hpp"
+#include "ehagp/scenario/metrics.hpp"
+#include "ehagp/scenario/scenario.hpp"
 
 namespace ehagp::cli {
 

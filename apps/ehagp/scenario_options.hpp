@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "ehagp/io/scenario.hpp"
+#include "ehagp/scenario/scenario.hpp"
 
 namespace ehagp::cli {
 

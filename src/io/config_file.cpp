@@ -9,7 +9,7 @@
 #include <toml++/toml.h>
 
 #include "ehagp/common/number_format.hpp"
-#include "ehagp/io/scenario_fields.hpp"
+#include "ehagp/scenario/scenario_fields.hpp"
 #include "ehagp/io/toml_type_name.hpp"
 
 namespace ehagp {

@@ -3,7 +3,7 @@
 #include <type_traits>
 #include <vector>
 
-#include "ehagp/io/scenario_fields.hpp"
+#include "ehagp/scenario/scenario_fields.hpp"
 
 namespace ehagp {
 

@@ -10,7 +10,7 @@
 
 #include "ehagp/io/atomic_file.hpp"
 #include "ehagp/io/run_output.hpp"
-#include "ehagp/io/run_scenario.hpp"
+#include "ehagp/scenario/run_scenario.hpp"
 #include "ehagp/sweep/csv.hpp"
 #include "ehagp/sweep/resume.hpp"
 

@@ -108,8 +108,11 @@ TEST(OnlineGpOracle, CommittedDataEqualsLiveScikitLearn) {
       ASSERT_EQ(a.ops[k].is_add, b.ops[k].is_add);
       ASSERT_EQ(a.ops[k].x, b.ops[k].x);
       EXPECT_EQ(a.ops[k].y, b.ops[k].y);
-      EXPECT_LE(relative_error(b.ops[k].mean, a.ops[k].mean), 1e-12) << "operation " << k;
-      EXPECT_LE(relative_error(b.ops[k].variance, a.ops[k].variance), 1e-12) << "operation " << k;
+      // 1e-10, not 1e-12: scikit-learn's result depends on the BLAS numpy picks through Debian's
+      // libblas.so.3 alternative (reference BLAS, OpenBLAS, or ATLAS, which libceres-dev pulls in
+      // and which then becomes the default): measured up to 1.2e-11 between them.
+      EXPECT_LE(relative_error(b.ops[k].mean, a.ops[k].mean), 1e-10) << "operation " << k;
+      EXPECT_LE(relative_error(b.ops[k].variance, a.ops[k].variance), 1e-10) << "operation " << k;
     }
   }
   fs::remove_all(out);

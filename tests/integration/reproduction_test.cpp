@@ -9,7 +9,7 @@
 #include <string>
 
 #include "ehagp/io/config_file.hpp"
-#include "ehagp/io/run_scenario.hpp"
+#include "ehagp/scenario/run_scenario.hpp"
 
 namespace ehagp {
 namespace {

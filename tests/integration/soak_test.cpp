@@ -19,8 +19,8 @@
 
 #include "ehagp/control/controller.hpp"
 #include "ehagp/gp/online_gp.hpp"
-#include "ehagp/io/run_scenario.hpp"
-#include "ehagp/io/scenario.hpp"
+#include "ehagp/scenario/run_scenario.hpp"
+#include "ehagp/scenario/scenario.hpp"
 #include "ehagp/plant/eha_plant.hpp"
 #include "ehagp/sim/closed_loop.hpp"
 #include "ehagp/sim/tick_sink.hpp"

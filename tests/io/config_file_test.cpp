@@ -19,8 +19,8 @@
 
 #include "ehagp/io/config_file.hpp"
 #include "ehagp/io/errors.hpp"
-#include "ehagp/io/scenario.hpp"
-#include "ehagp/io/scenario_fields.hpp"
+#include "ehagp/scenario/scenario.hpp"
+#include "ehagp/scenario/scenario_fields.hpp"
 
 namespace ehagp {
 namespace {

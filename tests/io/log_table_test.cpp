@@ -17,8 +17,8 @@
 #include "ehagp/io/errors.hpp"
 #include "ehagp/io/log_table.hpp"
 #include "ehagp/io/run_output.hpp"
-#include "ehagp/io/run_scenario.hpp"
-#include "ehagp/io/scenario.hpp"
+#include "ehagp/scenario/run_scenario.hpp"
+#include "ehagp/scenario/scenario.hpp"
 
 namespace ehagp {
 namespace {

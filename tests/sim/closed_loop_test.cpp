@@ -14,8 +14,8 @@
 #include <unistd.h>
 
 #include "ehagp/io/run_output.hpp"
-#include "ehagp/io/run_scenario.hpp"
-#include "ehagp/io/scenario.hpp"
+#include "ehagp/scenario/run_scenario.hpp"
+#include "ehagp/scenario/scenario.hpp"
 #include "ehagp/sim/closed_loop.hpp"
 
 namespace ehagp {

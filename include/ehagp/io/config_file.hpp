@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "ehagp/io/errors.hpp"
-#include "ehagp/io/scenario.hpp"
+#include "ehagp/scenario/scenario.hpp"
 
 namespace ehagp {
 

@@ -5,7 +5,7 @@
 #include <string>
 
 #include "ehagp/io/atomic_file.hpp"
-#include "ehagp/io/metrics.hpp"
+#include "ehagp/scenario/metrics.hpp"
 #include "ehagp/sim/run_record.hpp"
 #include "ehagp/sim/tick_sink.hpp"
 

@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "ehagp/io/scenario.hpp"
+#include "ehagp/scenario/scenario.hpp"
 #include "ehagp/sweep/sweep_spec.hpp"
 
 namespace ehagp {

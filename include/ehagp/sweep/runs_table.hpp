@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "ehagp/io/metrics.hpp"
+#include "ehagp/scenario/metrics.hpp"
 #include "ehagp/sweep/run_plan.hpp"
 #include "ehagp/sweep/sweep_spec.hpp"
 

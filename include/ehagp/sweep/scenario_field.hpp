@@ -5,7 +5,7 @@
 #include <optional>
 #include <string>
 
-#include "ehagp/io/scenario.hpp"
+#include "ehagp/scenario/scenario.hpp"
 
 namespace ehagp {
 

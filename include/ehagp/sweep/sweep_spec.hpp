@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "ehagp/io/scenario.hpp"
+#include "ehagp/scenario/scenario.hpp"
 #include "ehagp/sweep/random_draw.hpp"
 
 namespace ehagp {

@@ -3,7 +3,7 @@
 // documentation. The TOML loader, the dumper and `--set` all walk this list,
 // so a field cannot be loadable but not dumpable, or the other way round.
 
-#include "ehagp/io/scenario.hpp"
+#include "ehagp/scenario/scenario.hpp"
 
 namespace ehagp {
 

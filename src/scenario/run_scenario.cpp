@@ -1,4 +1,4 @@
-#include "ehagp/io/run_scenario.hpp"
+#include "ehagp/scenario/run_scenario.hpp"
 
 #include "ehagp/plant/eha_plant.hpp"
 #include "ehagp/sim/closed_loop.hpp"

@@ -5,8 +5,8 @@
 
 #include <atomic>
 
-#include "ehagp/io/metrics.hpp"
-#include "ehagp/io/scenario.hpp"
+#include "ehagp/scenario/metrics.hpp"
+#include "ehagp/scenario/scenario.hpp"
 #include "ehagp/sim/run_record.hpp"
 #include "ehagp/sim/tick_sink.hpp"
 

@@ -1,4 +1,4 @@
-#include "ehagp/io/scenario.hpp"
+#include "ehagp/scenario/scenario.hpp"
 
 #include <sstream>
 #include <stdexcept>

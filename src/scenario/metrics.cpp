@@ -1,4 +1,4 @@
-#include "ehagp/io/metrics.hpp"
+#include "ehagp/scenario/metrics.hpp"
 
 #include <algorithm>
 #include <cmath>

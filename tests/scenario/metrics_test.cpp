@@ -12,7 +12,7 @@
 #include <string>
 #include <unistd.h>
 
-#include "ehagp/io/metrics.hpp"
+#include "ehagp/scenario/metrics.hpp"
 #include "ehagp/io/run_output.hpp"
 
 namespace ehagp {

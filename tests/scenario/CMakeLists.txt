@@ -1,0 +1,3 @@
+# Tests of the scenario piece: ehagp_add_test(<name> <sources>...).
+ehagp_add_test(scenario_metrics_test metrics_test.cpp)
+target_link_libraries(scenario_metrics_test PRIVATE ehagp_io)
