@@ -7,7 +7,7 @@
 
 namespace {
 
-void run(benchmark::State& state, const char* kind, ehagp::LevantDiscretization disc) {
+void run(benchmark::State& state, ehagp::DifferentiatorKind kind, ehagp::LevantDiscretization disc) {
   ehagp::DifferentiatorParams p;
   p.kind = kind;
   p.order = static_cast<int>(state.range(0));
@@ -22,11 +22,11 @@ void run(benchmark::State& state, const char* kind, ehagp::LevantDiscretization 
   }
 }
 
-void BM_LevantEuler(benchmark::State& s) { run(s, "levant", ehagp::LevantDiscretization::kExplicitEuler); }
-void BM_LevantProper(benchmark::State& s) { run(s, "levant", ehagp::LevantDiscretization::kProper); }
-void BM_LevantImplicit(benchmark::State& s) { run(s, "levant", ehagp::LevantDiscretization::kImplicit); }
-void BM_BackwardDifference(benchmark::State& s) { run(s, "backward-difference", ehagp::LevantDiscretization::kProper); }
-void BM_HighGain(benchmark::State& s) { run(s, "high-gain", ehagp::LevantDiscretization::kProper); }
+void BM_LevantEuler(benchmark::State& s) { run(s, ehagp::DifferentiatorKind::kLevant, ehagp::LevantDiscretization::kExplicitEuler); }
+void BM_LevantProper(benchmark::State& s) { run(s, ehagp::DifferentiatorKind::kLevant, ehagp::LevantDiscretization::kProper); }
+void BM_LevantImplicit(benchmark::State& s) { run(s, ehagp::DifferentiatorKind::kLevant, ehagp::LevantDiscretization::kImplicit); }
+void BM_BackwardDifference(benchmark::State& s) { run(s, ehagp::DifferentiatorKind::kBackwardDifference, ehagp::LevantDiscretization::kProper); }
+void BM_HighGain(benchmark::State& s) { run(s, ehagp::DifferentiatorKind::kHighGain, ehagp::LevantDiscretization::kProper); }
 
 }  // namespace
 

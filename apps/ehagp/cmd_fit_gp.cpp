@@ -9,6 +9,8 @@
 #include <sstream>
 
 #include "command.hpp"
+#include "ehagp/common/field_error.hpp"
+#include "ehagp/control/controller_modes.hpp"
 #include "ehagp/control/gp_features.hpp"
 #include "ehagp/gp/hyperparameter_fit.hpp"
 #include "ehagp/io/atomic_file.hpp"
@@ -19,6 +21,7 @@
 namespace ehagp::cli {
 namespace {
 
+// As typed; fit_gp resolves the names through the name tables of GpFeature and GpPriorMean.
 struct FitGpOptions {
   std::string log;
   std::vector<std::string> features{"s"};
@@ -28,7 +31,7 @@ struct FitGpOptions {
   std::size_t screening_points = 300;
   std::uint64_t seed = 1;
   bool isotropic = false;
-  // "held-input": the run used gp.prior_mean = held-input, so the GP's targets are
+  // held-input: the run used gp.prior_mean = held-input, so the GP's targets are
   // label + b_hat u[k-1] (the jerk the input does not explain); b_hat is the run's.
   std::string prior_mean = "zero";
   double b_hat = 0.0;
@@ -61,14 +64,15 @@ std::string join(const std::vector<std::string>& v) {
 }
 
 // 1 / std of each column, or the given scales; throws for a constant column or a bad --scales.
-std::vector<double> feature_scales(const FitGpOptions& o, const LoggedGpPairs& pairs) {
+std::vector<double> feature_scales(const FitGpOptions& o, const std::vector<GpFeature>& features,
+                                   const LoggedGpPairs& pairs) {
   if (!o.scales.empty()) {
     if (o.scales.size() != o.features.size()) {
       throw ConfigError("--scales has " + std::to_string(o.scales.size()) + " values: it needs one per feature (" +
                         std::to_string(o.features.size()) + ": " + join(o.features) + ")");
     }
     try {
-      FeatureMap(o.features, o.scales);
+      FeatureMap(features, o.scales);
     } catch (const std::invalid_argument& e) {
       throw ConfigError(std::string("--scales: ") + e.what());
     }
@@ -165,8 +169,8 @@ std::string bound_notes(const GpFitResult& fit, const std::vector<std::string>& 
   return os.str();
 }
 
-std::string snippet(const FitGpOptions& o, const GpFitResult& fit, const std::vector<double>& scales,
-                    std::size_t points, const Coverage& cov) {
+std::string snippet(const FitGpOptions& o, GpPriorMean prior_mean, const GpFitResult& fit,
+                    const std::vector<double>& scales, std::size_t points, const Coverage& cov) {
   const GpHyperparameters& hp = fit.hyperparameters;
   std::ostringstream os;
   os << "# GP hyperparameters fitted by `ehagp fit-gp` to " << o.log << " (" << points
@@ -188,31 +192,36 @@ std::string snippet(const FitGpOptions& o, const GpFitResult& fit, const std::ve
      << "lengthscales = " << toml_array(hp.lengthscales) << "\n"
      << "features = " << toml_array(o.features) << "\n"
      << "feature_scales = " << toml_array(scales) << "\n"
-     << "prior_mean = \"" << o.prior_mean << "\"\n";
+     << "prior_mean = \"" << mode_name(prior_mean) << "\"\n";
   return os.str();
 }
 
 int fit_gp(const FitGpOptions& o) {
+  std::vector<GpFeature> features;
   try {
-    FeatureMap(o.features, std::vector<double>(o.features.size(), 1.0));  // names, count, duplicates
+    for (const std::string& name : o.features) features.push_back(parse_mode<GpFeature>("--features", name));
+    FeatureMap(features, std::vector<double>(features.size(), 1.0));  // count, duplicates
   } catch (const std::invalid_argument& e) {
     throw ConfigError(std::string("--features: ") + e.what());
   }
   if (o.max_points < 2) throw ConfigError("--max-points = " + std::to_string(o.max_points) + ": it must be >= 2");
   if (o.restarts < 1) throw ConfigError("--restarts = 0: it must be >= 1");
-  if (o.prior_mean != "zero" && o.prior_mean != "held-input") {
-    throw ConfigError("--prior-mean = " + o.prior_mean + ": it must be zero or held-input");
+  GpPriorMean prior_mean = GpPriorMean::kZero;
+  try {
+    prior_mean = parse_mode<GpPriorMean>("--prior-mean", o.prior_mean);
+  } catch (const FieldError& e) {
+    throw ConfigError(e.what());
   }
-  if (o.prior_mean == "held-input" && !(std::isfinite(o.b_hat) && o.b_hat != 0.0)) {
+  const bool held = prior_mean == GpPriorMean::kHeldInput;
+  if (held && !(std::isfinite(o.b_hat) && o.b_hat != 0.0)) {
     throw ConfigError("--prior-mean held-input needs --b-hat, the run's b_hat (finite, non-zero)");
   }
 
-  const LogTable table = LogTable::read_file(o.log, log_columns_for_pairs(o.features));
-  const LoggedGpPairs pairs = logged_gp_pairs(table, o.features, o.log);
+  const LogTable table = LogTable::read_file(o.log, log_columns_for_pairs(features));
+  const LoggedGpPairs pairs = logged_gp_pairs(table, features, o.log);
   if (pairs.labels.size() < 2) throw InputError(o.log + ": only one complete pair: nothing to fit");
-  const std::vector<double> scales = feature_scales(o, pairs);
+  const std::vector<double> scales = feature_scales(o, features, pairs);
   Eigen::VectorXd d_true;
-  const bool held = o.prior_mean == "held-input";
   const GpTrainingSet data = training_set(pairs, scales, o.max_points, held ? o.b_hat : 0.0, d_true);
 
   GpFitOptions fit_options;
@@ -244,7 +253,7 @@ int fit_gp(const FitGpOptions& o) {
               << "\n";
   }
   std::cout << bound_notes(fit, o.features);
-  const std::string text = snippet(o, fit, scales, data.size(), cov);
+  const std::string text = snippet(o, prior_mean, fit, scales, data.size(), cov);
   if (o.out.empty()) {
     std::cout << "\n" << text;
   } else {
@@ -261,7 +270,7 @@ void add_fit_gp_command(CLI::App& app, Action& action) {
   CLI::App* cmd = app.add_subcommand(
       "fit-gp", "fit the GP hyperparameters to a logged run by maximum marginal likelihood; print a [gp] TOML snippet");
   cmd->add_option("log", opts->log, "log.csv written by `ehagp run`")->required();
-  cmd->add_option("--features", opts->features, "GP input, comma-separated: s, x, xdot, xddot, u_prev, xd, xd_dot, xd_ddot")
+  cmd->add_option("--features", opts->features, "GP input, comma-separated: " + mode_list<GpFeature>())
       ->delimiter(',')
       ->capture_default_str();
   cmd->add_option("--scales", opts->scales, "one factor per feature, comma-separated (default: 1 / std of each)")
@@ -275,7 +284,7 @@ void add_fit_gp_command(CLI::App& app, Action& action) {
       ->capture_default_str();
   cmd->add_option("--seed", opts->seed, "seed of the restart draws")->capture_default_str();
   cmd->add_flag("--isotropic", opts->isotropic, "one lengthscale for all features (default: one each, ARD)");
-  cmd->add_option("--prior-mean", opts->prior_mean, "the run's gp.prior_mean: zero | held-input")
+  cmd->add_option("--prior-mean", opts->prior_mean, "the run's gp.prior_mean: one of " + mode_list<GpPriorMean>())
       ->capture_default_str();
   cmd->add_option("--b-hat", opts->b_hat, "the run's b_hat (needed for --prior-mean held-input)");
   cmd->add_option("--out", opts->out, "write the TOML snippet here (default: print it)");

@@ -21,11 +21,13 @@ struct ReproduceOptions {
   bool no_figures = false;
 };
 
-const Metrics& find(const std::vector<Metrics>& runs, const std::string& controller) {
+// The run of the controller with that compensator (Metrics::controller holds its name in controller_table()).
+const Metrics& find(const std::vector<Metrics>& runs, CompensatorKind compensator) {
+  const std::string_view name = name_in(controller_table(), compensator);
   for (const Metrics& m : runs) {
-    if (m.controller == controller) return m;
+    if (m.controller == name) return m;
   }
-  throw std::logic_error("no run of controller " + controller);
+  throw std::logic_error("no run of controller " + std::string(name));
 }
 
 // The value text of a dumped line "key = value   # doc".
@@ -83,9 +85,9 @@ std::string literal_section(const Scenario& s, const std::vector<Metrics>& runs)
 }
 
 std::string tuned_section(const Scenario& literal, const Scenario& s, const std::vector<Metrics>& runs) {
-  const Metrics& smc = find(runs, "smc");
-  const Metrics& gp = find(runs, "smc-gp");
-  const Metrics& oracle = find(runs, "smc-oracle");
+  const Metrics& smc = find(runs, CompensatorKind::kNone);
+  const Metrics& gp = find(runs, CompensatorKind::kGp);
+  const Metrics& oracle = find(runs, CompensatorKind::kOracle);
   std::ostringstream os;
   os << "## The tuned scenario `" << s.name << "`\n\n";
   os << "Changes from the printed parameters (each justified in docs/reproduction.md):\n\n"

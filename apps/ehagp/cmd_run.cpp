@@ -3,6 +3,7 @@
 #include <iostream>
 
 #include "command.hpp"
+#include "ehagp/common/field_error.hpp"
 #include "ehagp/io/errors.hpp"
 #include "experiment.hpp"
 #include "interrupt.hpp"
@@ -50,9 +51,9 @@ int run(const RunOptions& o) {
   Scenario s = o.scenario.resolve();
   if (!o.controller.empty()) {
     try {
-      select_controller(s, o.controller);
-    } catch (const std::invalid_argument& e) {
-      throw ConfigError(std::string("--controller: ") + e.what());
+      s.controller.compensator = parse_named(controller_table(), "--controller", o.controller);
+    } catch (const FieldError& e) {
+      throw ConfigError(e.what());
     }
   }
   const auto& stop = install_interrupt_handler();
@@ -78,7 +79,7 @@ void add_run_command(CLI::App& app, Action& action) {
   auto opts = std::make_shared<RunOptions>();
   CLI::App* cmd = app.add_subcommand("run", "one closed-loop run: DIR/log.csv and DIR/metrics.json");
   opts->scenario.add_to(*cmd, "cobem2019-tuned");
-  cmd->add_option("--controller", opts->controller, "smc | smc-gp | smc-oracle (default: the scenario's)");
+  cmd->add_option("--controller", opts->controller, "one of " + join_names(names_in(controller_table())) + " (default: the scenario's)");
   cmd->add_option("--out", opts->out, "output folder")->capture_default_str();
   cmd->callback([opts, &action] { action = [opts] { return run(*opts); }; });
 }

@@ -1,17 +1,16 @@
 #include "ehagp/common/validate.hpp"
 
-#include "ehagp/common/number_format.hpp"
-
 #include <cmath>
-#include <stdexcept>
 #include <string>
+
+#include "ehagp/common/field_error.hpp"
+#include "ehagp/common/number_format.hpp"
 
 namespace ehagp {
 namespace {
 
 [[noreturn]] void fail(std::string_view field, double value, std::string_view allowed) {
-  throw std::invalid_argument(std::string(field) + " = " + shortest_double(value) + " is not allowed: it must be " +
-                              std::string(allowed));
+  throw FieldError(std::string(field), shortest_double(value), std::string(allowed));
 }
 
 }  // namespace
@@ -36,8 +35,9 @@ void require_in_range(std::string_view field, double value, double lo, double hi
 
 void require_less(std::string_view lo_field, double lo, std::string_view hi_field, double hi) {
   if (!(lo < hi)) {
-    throw std::invalid_argument(std::string(lo_field) + " = " + shortest_double(lo) + " must be less than " +
-                                std::string(hi_field) + " = " + shortest_double(hi));
+    const std::string allowed = "less than " + std::string(hi_field) + " = " + shortest_double(hi);
+    throw FieldError(std::string(lo_field), shortest_double(lo), allowed,
+                     std::string(lo_field) + " = " + shortest_double(lo) + " must be " + allowed);
   }
 }
 

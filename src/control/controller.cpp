@@ -4,6 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "ehagp/common/field_error.hpp"
 #include "ehagp/common/validate.hpp"
 
 namespace ehagp {
@@ -11,18 +12,6 @@ namespace {
 
 // sat(s/phi) of eq. (12).
 double sat(double v) noexcept { return std::clamp(v, -1.0, 1.0); }
-
-template <class E>
-E pick(const std::string& field, const std::string& value,
-       std::initializer_list<std::pair<const char*, E>> choices) {
-  std::string allowed;
-  for (const auto& [name, e] : choices) {
-    if (value == name) return e;
-    allowed += allowed.empty() ? "" : ", ";
-    allowed += name;
-  }
-  throw std::invalid_argument(field + " = \"" + value + "\" is not allowed: it must be one of " + allowed);
-}
 
 }  // namespace
 
@@ -35,47 +24,36 @@ void SmcParams::validate() const {
   require_positive("controller.phi", phi);
   require_non_negative("controller.eta", eta);
   require_finite("controller.b_hat", b_hat);
-  if (b_hat == 0.0) throw std::invalid_argument("controller.b_hat = 0 is not allowed: it must be finite and non-zero");
+  if (b_hat == 0.0) throw FieldError("controller.b_hat", "0", "finite and non-zero");
   require_finite("controller.f_hat", f_hat);
   require_non_negative("controller.kappa", kappa);
-  if (boundary_layer != "fixed" && boundary_layer != "sampled") {
-    throw std::invalid_argument("controller.boundary_layer = \"" + boundary_layer +
-                                "\" is not allowed: it must be one of fixed, sampled");
-  }
   require_non_negative("controller.u_max_V", u_max_V);
 }
 
 void ControllerParams::validate() const {
-  pick<int>("controller.compensator", compensator, {{"none", 0}, {"gp", 1}, {"oracle", 2}});
-  pick<int>("controller.label", label,
-            {{"estimate-difference", 0}, {"jerk-differentiator", 1}, {"oracle", 2}});
   smc.validate();
   nominal.validate("nominal");  // checked even when unused: a typo is reported, not kept
   differentiator.validate();
   if (differentiator.order < 2) {
-    throw std::invalid_argument("differentiator.order = " + std::to_string(differentiator.order) +
-                                " is not allowed: the controller needs x'' so it must be >= 2");
+    const std::string value = std::to_string(differentiator.order);
+    throw FieldError("differentiator.order", value, ">= 2",
+                     "differentiator.order = " + value + " is not allowed: the controller needs x'' so it must be >= 2");
   }
   jerk_differentiator.validate("jerk_differentiator");
-  if (label == "jerk-differentiator") {
+  if (label == LabelSource::kJerkDifferentiator) {
     if (jerk_differentiator.order < 3) {
-      throw std::invalid_argument("jerk_differentiator.order = " + std::to_string(jerk_differentiator.order) +
-                                  " is not allowed: a jerk estimate needs order >= 3");
+      const std::string value = std::to_string(jerk_differentiator.order);
+      throw FieldError("jerk_differentiator.order", value, ">= 3",
+                       "jerk_differentiator.order = " + value + " is not allowed: a jerk estimate needs order >= 3");
     }
   }
-  pick<int>("gp.prior_mean", gp.prior_mean, {{"zero", 0}, {"held-input", 1}});
   if (gp.window < 1 || gp.window > kMaxGpWindow) {
-    throw std::invalid_argument("gp.window = " + std::to_string(gp.window) + " is not allowed: it must be >= 1 and <= " +
-                                std::to_string(kMaxGpWindow) +
-                                " (the factor takes 8 N^2 bytes, 200 MB at the limit, and a tick about 6 ms)");
+    throw FieldError("gp.window", std::to_string(gp.window),
+                     ">= 1 and <= " + std::to_string(kMaxGpWindow) +
+                         " (the factor takes 8 N^2 bytes, 200 MB at the limit, and a tick about 6 ms)");
   }
   FeatureMap check(gp.features, gp.feature_scales);
   gp.hyper.validate(check.dim(), "gp");
-  try {
-    make_window_policy(gp.policy);
-  } catch (const std::invalid_argument& e) {
-    throw std::invalid_argument("gp.policy: " + std::string(e.what()));
-  }
 }
 
 SmcController::SmcController(const ControllerParams& params, const TrajectoryParams& trajectory,
@@ -86,14 +64,6 @@ SmcController::SmcController(const ControllerParams& params, const TrajectoryPar
       feature_map_(params.gp.features, params.gp.feature_scales) {
   params_.validate();
   require_positive("control period", tc_);
-  kind_ = pick<Kind>("controller.compensator", params_.compensator,
-                     {{"none", Kind::kNone}, {"gp", Kind::kGp}, {"oracle", Kind::kOracle}});
-  label_ = pick<Label>("controller.label", params_.label,
-                       {{"estimate-difference", Label::kEstimateDifference},
-                        {"jerk-differentiator", Label::kJerkDifferentiator},
-                        {"oracle", Label::kOracle}});
-  sampled_boundary_layer_ = params_.smc.boundary_layer == "sampled";
-  held_input_prior_ = params_.gp.prior_mean == "held-input";
   b_hat_ = params_.smc.b_hat;
   if (params_.nominal_model) {
     const DerivedQuantities q = derived_quantities(params_.nominal);
@@ -101,11 +71,11 @@ SmcController::SmcController(const ControllerParams& params, const TrajectoryPar
     b_hat_ = 0.5 * (q.b_at_rest_left + q.b_at_rest_right);
   }
   differentiator_ = make_differentiator(params_.differentiator);
-  if (label_ == Label::kJerkDifferentiator) jerk_differentiator_ = make_differentiator(params_.jerk_differentiator);
-  switch (kind_) {
-    case Kind::kNone: compensator_ = std::make_unique<NoCompensator>(); break;
-    case Kind::kOracle: compensator_ = std::make_unique<OracleCompensator>(); break;
-    case Kind::kGp:
+  if (params_.label == LabelSource::kJerkDifferentiator) jerk_differentiator_ = make_differentiator(params_.jerk_differentiator);
+  switch (params_.compensator) {
+    case CompensatorKind::kNone: compensator_ = std::make_unique<NoCompensator>(); break;
+    case CompensatorKind::kOracle: compensator_ = std::make_unique<OracleCompensator>(); break;
+    case CompensatorKind::kGp:
       compensator_ = std::make_unique<GpCompensator>(feature_map_.dim(), params_.gp.window, params_.gp.hyper,
                                                      make_window_policy(params_.gp.policy));
       break;
@@ -113,12 +83,12 @@ SmcController::SmcController(const ControllerParams& params, const TrajectoryPar
 }
 
 const OnlineGp* SmcController::gp() const noexcept {
-  if (kind_ != Kind::kGp) return nullptr;
+  if (params_.compensator != CompensatorKind::kGp) return nullptr;
   return &static_cast<const GpCompensator&>(*compensator_).gp();
 }
 
 OnlineGp* SmcController::gp() noexcept {
-  if (kind_ != Kind::kGp) return nullptr;
+  if (params_.compensator != CompensatorKind::kGp) return nullptr;
   return &static_cast<GpCompensator&>(*compensator_).gp();
 }
 
@@ -131,10 +101,10 @@ void SmcController::reset() noexcept {
 }
 
 double SmcController::observed_jerk(const TickInput& in) const noexcept {
-  switch (label_) {
-    case Label::kEstimateDifference: return (differentiator_->estimate(2) - xddot_prev_) / tc_;
-    case Label::kJerkDifferentiator: return jerk_differentiator_->estimate(3);
-    case Label::kOracle: return in.oracle_jerk;
+  switch (params_.label) {
+    case LabelSource::kEstimateDifference: return (differentiator_->estimate(2) - xddot_prev_) / tc_;
+    case LabelSource::kJerkDifferentiator: return jerk_differentiator_->estimate(3);
+    case LabelSource::kOracle: return in.oracle_jerk;
   }
   return 0.0;
 }
@@ -147,6 +117,8 @@ double SmcController::f_hat(const std::array<double, 3>& x_hat) const noexcept {
 ControlOutput SmcController::step(const TickInput& in) noexcept {
   ControlOutput out;
   const SmcParams& p = params_.smc;
+  const CompensatorKind kind = params_.compensator;
+  const bool held_input_prior = params_.gp.prior_mean == GpPriorMean::kHeldInput;
 
   // Algorithm 1 lines 6-8: reference, tracking errors from the estimates, s (eq. 10).
   differentiator_->update(in.y, tc_);
@@ -163,10 +135,10 @@ ControlOutput SmcController::step(const TickInput& in) noexcept {
   // Line 16 of the previous tick: add the pair completed by this sample.
   if (has_previous_) {
     out.label = observed_jerk(in) - f_hat_prev_ - b_hat_ * u_prev_;  // d = x''' - f_hat - b_hat u, eq. (11)
-    if (kind_ == Kind::kGp && std::isfinite(out.label) &&
+    if (kind == CompensatorKind::kGp && std::isfinite(out.label) &&
         // With the held-input prior the GP's target is label - mu = label + b_hat u[k-1].
         compensator_->learn({features_prev_.data(), feature_map_.dim()},
-                            held_input_prior_ ? out.label + b_hat_ * u_prev_ : out.label)) {
+                            held_input_prior ? out.label + b_hat_ * u_prev_ : out.label)) {
       out.flags |= kFlagGpRepair;
     }
   }
@@ -175,19 +147,19 @@ ControlOutput SmcController::step(const TickInput& in) noexcept {
   FeatureSignals sig{out.s, out.x_hat, u_prev_, out.ref};
   const std::span<const double> features = feature_map_(sig, features_now_);
   const double oracle_d = in.oracle_jerk - fh - b_hat_ * u_prev_;
-  if (kind_ == Kind::kOracle && !std::isfinite(oracle_d)) out.flags |= kFlagNoOracle;
+  if (kind == CompensatorKind::kOracle && !std::isfinite(oracle_d)) out.flags |= kFlagNoOracle;
   const DisturbanceEstimate est = compensator_->estimate(features, oracle_d);
   out.d_hat = std::isfinite(est.mean) ? est.mean : 0.0;
-  if (kind_ == Kind::kGp && held_input_prior_) out.d_hat -= b_hat_ * u_prev_;  // + mu at this tick
+  if (kind == CompensatorKind::kGp && held_input_prior) out.d_hat -= b_hat_ * u_prev_;  // + mu at this tick
   out.sigma_d = std::isfinite(est.std) ? est.std : 0.0;
-  if (kind_ == Kind::kNone) {
+  if (kind == CompensatorKind::kNone) {
     out.kappa = p.kappa;
   } else {
     // The oracle goes through the same rule with sigma_d = 0, so only the estimate differs.
     const double delta = std::abs(out.d_hat) + 2.0 * out.sigma_d;  // line 11 (Consideration 2)
     out.kappa = p.eta + std::abs(out.d_hat) + delta;                 // line 12
   }
-  out.phi = sampled_boundary_layer_ ? std::max(p.phi, out.kappa * tc_) : p.phi;
+  out.phi = p.boundary_layer == BoundaryLayer::kSampled ? std::max(p.phi, out.kappa * tc_) : p.phi;
 
   // Line 13, eq. (12).
   double u = (-fh - out.d_hat + out.ref.jerk - 2.0 * p.lambda * e_ddot - p.lambda * p.lambda * e_dot -

@@ -1,13 +1,14 @@
 #include "ehagp/control/gp_features.hpp"
 
-#include <stdexcept>
+#include <string>
 
+#include "ehagp/common/field_error.hpp"
 #include "ehagp/common/validate.hpp"
 
 namespace ehagp {
 namespace {
 
-constexpr std::array<std::pair<std::string_view, GpFeature>, kMaxGpFeatures> kFeatureNames{{
+constexpr std::array<Named<GpFeature>, kMaxGpFeatures> kFeatureNames{{
     {"s", GpFeature::kS},
     {"x", GpFeature::kX},
     {"xdot", GpFeature::kXdot},
@@ -20,42 +21,32 @@ constexpr std::array<std::pair<std::string_view, GpFeature>, kMaxGpFeatures> kFe
 
 }  // namespace
 
-GpFeature parse_gp_feature(std::string_view name) {
-  for (const auto& [n, f] : kFeatureNames) {
-    if (n == name) return f;
-  }
-  throw std::invalid_argument("gp.features: \"" + std::string(name) +
-                              "\" is not a feature: allowed are s, x, xdot, xddot, u_prev, xd, xd_dot, xd_ddot");
-}
+std::span<const Named<GpFeature>> mode_names(GpFeature) noexcept { return kFeatureNames; }
 
-std::string_view gp_feature_name(GpFeature f) {
-  for (const auto& [n, g] : kFeatureNames) {
-    if (g == f) return n;
+FeatureMap::FeatureMap(const std::vector<GpFeature>& features, const std::vector<double>& scales) {
+  if (features.empty() || features.size() > kMaxGpFeatures) {
+    throw FieldError("gp.features", std::to_string(features.size()) + " entries", "1 to 8 distinct features",
+                     "gp.features has " + std::to_string(features.size()) +
+                         " entries: it must have 1 to 8 distinct features");
   }
-  return "?";
-}
-
-FeatureMap::FeatureMap(const std::vector<std::string>& names, const std::vector<double>& scales) {
-  if (names.empty() || names.size() > kMaxGpFeatures) {
-    throw std::invalid_argument("gp.features has " + std::to_string(names.size()) +
-                                " entries: it must have 1 to 8 distinct features");
+  if (scales.size() != features.size()) {
+    const std::string allowed = "one per gp.features entry (" + std::to_string(features.size()) + ")";
+    throw FieldError("gp.feature_scales", std::to_string(scales.size()) + " entries", allowed,
+                     "gp.feature_scales has " + std::to_string(scales.size()) + " entries: it must have " + allowed);
   }
-  if (scales.size() != names.size()) {
-    throw std::invalid_argument("gp.feature_scales has " + std::to_string(scales.size()) +
-                                " entries: it must have one per gp.features entry (" +
-                                std::to_string(names.size()) + ")");
-  }
-  for (std::size_t i = 0; i < names.size(); ++i) {
-    features_[i] = parse_gp_feature(names[i]);
+  for (std::size_t i = 0; i < features.size(); ++i) {
+    features_[i] = features[i];
     for (std::size_t j = 0; j < i; ++j) {
       if (features_[j] == features_[i]) {
-        throw std::invalid_argument("gp.features lists \"" + names[i] + "\" twice: each feature may appear once");
+        const std::string name(mode_name(features[i]));
+        throw FieldError("gp.features", "\"" + name + "\"", "each feature once",
+                         "gp.features lists \"" + name + "\" twice: each feature may appear once");
       }
     }
     require_positive("gp.feature_scales[" + std::to_string(i) + "]", scales[i]);
     scales_[i] = scales[i];
   }
-  count_ = names.size();
+  count_ = features.size();
 }
 
 std::span<const double> FeatureMap::operator()(const FeatureSignals& sig,

@@ -1,19 +1,26 @@
 #include "ehagp/control/trajectory.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numbers>
-#include <stdexcept>
 
 #include "ehagp/common/validate.hpp"
 
 namespace ehagp {
+namespace {
+
+constexpr std::array<Named<TrajectoryKind>, 3> kKindNames{{
+    {"cosine", TrajectoryKind::kCosine},
+    {"sine", TrajectoryKind::kSine},
+    {"point-to-point", TrajectoryKind::kPointToPoint},
+}};
+
+}  // namespace
+
+std::span<const Named<TrajectoryKind>> mode_names(TrajectoryKind) noexcept { return kKindNames; }
 
 void TrajectoryParams::validate() const {
-  if (kind != "cosine" && kind != "sine" && kind != "point-to-point") {
-    throw std::invalid_argument("trajectory.kind = \"" + kind +
-                                "\" is not allowed: it must be one of cosine, sine, point-to-point");
-  }
   require_finite("trajectory.amplitude_m", amplitude_m);
   require_positive("trajectory.period_s", period_s);
   require_finite("trajectory.offset_m", offset_m);
@@ -24,28 +31,22 @@ void TrajectoryParams::validate() const {
 }
 
 double TrajectoryParams::max_abs_position_m() const {
-  if (kind == "cosine") return std::max(std::abs(offset_m), std::abs(offset_m + 2.0 * amplitude_m));
-  if (kind == "sine") return std::abs(offset_m) + std::abs(amplitude_m);
+  switch (kind) {
+    case TrajectoryKind::kCosine: return std::max(std::abs(offset_m), std::abs(offset_m + 2.0 * amplitude_m));
+    case TrajectoryKind::kSine: return std::abs(offset_m) + std::abs(amplitude_m);
+    case TrajectoryKind::kPointToPoint: break;
+  }
   return std::max(std::abs(start_m), std::abs(end_m));
 }
 
-Trajectory::Trajectory(const TrajectoryParams& params) : params_(params) {
-  params_.validate();
-  if (params_.kind == "cosine") {
-    kind_ = Kind::kCosine;
-  } else if (params_.kind == "sine") {
-    kind_ = Kind::kSine;
-  } else {
-    kind_ = Kind::kPointToPoint;
-  }
-}
+Trajectory::Trajectory(const TrajectoryParams& params) : params_(params) { params_.validate(); }
 
 ReferenceSample Trajectory::operator()(double t) const noexcept {
   ReferenceSample r;
   const double a = params_.amplitude_m;
   const double w = 2.0 * std::numbers::pi / params_.period_s;
-  switch (kind_) {
-    case Kind::kCosine: {  // paper: x_d = 0.2 [1 - cos(pi t / 15)]
+  switch (params_.kind) {
+    case TrajectoryKind::kCosine: {  // paper: x_d = 0.2 [1 - cos(pi t / 15)]
       const double c = std::cos(w * t);
       const double s = std::sin(w * t);
       r.position = params_.offset_m + a * (1.0 - c);
@@ -54,7 +55,7 @@ ReferenceSample Trajectory::operator()(double t) const noexcept {
       r.jerk = -a * w * w * w * s;
       break;
     }
-    case Kind::kSine: {
+    case TrajectoryKind::kSine: {
       const double c = std::cos(w * t);
       const double s = std::sin(w * t);
       r.position = params_.offset_m + a * s;
@@ -63,7 +64,7 @@ ReferenceSample Trajectory::operator()(double t) const noexcept {
       r.jerk = -a * w * w * w * c;
       break;
     }
-    case Kind::kPointToPoint: {
+    case TrajectoryKind::kPointToPoint: {
       const double d = params_.move_time_s;
       const double q = std::clamp((t - params_.start_time_s) / d, 0.0, 1.0);
       const double span = params_.end_m - params_.start_m;

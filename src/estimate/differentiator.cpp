@@ -1,8 +1,10 @@
 #include "ehagp/estimate/differentiator.hpp"
 
+#include <array>
 #include <stdexcept>
 #include <string>
 
+#include "ehagp/common/field_error.hpp"
 #include "ehagp/common/validate.hpp"
 #include "ehagp/estimate/backward_difference.hpp"
 #include "ehagp/estimate/high_gain_observer.hpp"
@@ -10,51 +12,48 @@
 
 namespace ehagp {
 
-LevantDiscretization parse_levant_discretization(std::string_view name) {
-  if (name == "euler") return LevantDiscretization::kExplicitEuler;
-  if (name == "proper") return LevantDiscretization::kProper;
-  if (name == "implicit") return LevantDiscretization::kImplicit;
-  throw std::invalid_argument("differentiator.discretization = \"" + std::string(name) +
-                              "\" is not allowed: it must be one of \"euler\", \"proper\", \"implicit\"");
-}
+namespace {
 
-std::string_view to_string(LevantDiscretization discretization) noexcept {
-  switch (discretization) {
-    case LevantDiscretization::kExplicitEuler:
-      return "euler";
-    case LevantDiscretization::kProper:
-      return "proper";
-    case LevantDiscretization::kImplicit:
-      return "implicit";
-  }
-  return "unknown";
-}
+constexpr std::array<Named<DifferentiatorKind>, 3> kKindNames{{
+    {"levant", DifferentiatorKind::kLevant},
+    {"backward-difference", DifferentiatorKind::kBackwardDifference},
+    {"high-gain", DifferentiatorKind::kHighGain},
+}};
+
+constexpr std::array<Named<LevantDiscretization>, 3> kDiscretizationNames{{
+    {"euler", LevantDiscretization::kExplicitEuler},
+    {"proper", LevantDiscretization::kProper},
+    {"implicit", LevantDiscretization::kImplicit},
+}};
+
+}  // namespace
+
+std::span<const Named<DifferentiatorKind>> mode_names(DifferentiatorKind) noexcept { return kKindNames; }
+std::span<const Named<LevantDiscretization>> mode_names(LevantDiscretization) noexcept { return kDiscretizationNames; }
 
 void DifferentiatorParams::validate(std::string_view section) const {
   const auto key = [section](const char* name) { return std::string(section) + "." + name; };
-  if (kind != "levant" && kind != "backward-difference" && kind != "high-gain") {
-    throw std::invalid_argument(key("kind") + " = \"" + kind +
-                                "\" is not allowed: it must be one of \"levant\", \"backward-difference\", "
-                                "\"high-gain\"");
-  }
   require_in_range(key("order"), order, 1, kMaxDifferentiatorOrder);
-  if (kind == "levant") require_positive(key("lipschitz"), lipschitz);
-  if (kind == "high-gain") require_positive(key("high_gain_bandwidth_rad_s"), high_gain_bandwidth_rad_s);
-  const bool substepping = kind == "levant" && discretization != LevantDiscretization::kImplicit;
+  if (kind == DifferentiatorKind::kLevant) require_positive(key("lipschitz"), lipschitz);
+  if (kind == DifferentiatorKind::kHighGain) {
+    require_positive(key("high_gain_bandwidth_rad_s"), high_gain_bandwidth_rad_s);
+  }
+  const bool substepping = kind == DifferentiatorKind::kLevant && discretization != LevantDiscretization::kImplicit;
   if (substepping) {
     require_in_range(key("substeps"), substeps, 1, 1000);
   } else if (substeps != 1) {
-    throw std::invalid_argument(key("substeps") + " = " + std::to_string(substeps) +
-                                " is not allowed: it must be 1 unless kind = \"levant\" with discretization "
-                                "\"euler\" or \"proper\"");
+    throw FieldError(key("substeps"), std::to_string(substeps),
+                     "1 unless kind = \"levant\" with discretization \"euler\" or \"proper\"");
   }
 }
 
 std::unique_ptr<Differentiator> make_differentiator(const DifferentiatorParams& params) {
   params.validate();
-  if (params.kind == "backward-difference") return std::make_unique<BackwardDifference>(params.order);
-  if (params.kind == "high-gain") {
-    return std::make_unique<HighGainObserver>(params.order, params.high_gain_bandwidth_rad_s);
+  switch (params.kind) {
+    case DifferentiatorKind::kBackwardDifference: return std::make_unique<BackwardDifference>(params.order);
+    case DifferentiatorKind::kHighGain:
+      return std::make_unique<HighGainObserver>(params.order, params.high_gain_bandwidth_rad_s);
+    case DifferentiatorKind::kLevant: break;
   }
   return std::make_unique<LevantDifferentiator>(params.order, params.lipschitz, params.discretization,
                                                 params.substeps);

@@ -1,9 +1,19 @@
 #include "ehagp/gp/window_policy.hpp"
 
-#include <stdexcept>
-#include <string>
+#include <array>
 
 namespace ehagp {
+namespace {
+
+constexpr std::array<Named<WindowPolicyKind>, 3> kPolicyNames{{
+    {"fifo", WindowPolicyKind::kFifo},
+    {"keep-first", WindowPolicyKind::kKeepFirst},
+    {"least-informative", WindowPolicyKind::kLeastInformative},
+}};
+
+}  // namespace
+
+std::span<const Named<WindowPolicyKind>> mode_names(WindowPolicyKind) noexcept { return kPolicyNames; }
 
 std::size_t KeepFirstPolicy::select_eviction(const WindowView& window) const noexcept {
   return window.size - 1;  // never asked (admits_when_full() is false); drop the newcomer
@@ -18,13 +28,13 @@ std::size_t LeastInformativePolicy::select_eviction(const WindowView& window) co
   return best;
 }
 
-std::unique_ptr<WindowPolicy> make_window_policy(std::string_view name) {
-  if (name == "fifo") return std::make_unique<FifoPolicy>();
-  if (name == "keep-first") return std::make_unique<KeepFirstPolicy>();
-  if (name == "least-informative") return std::make_unique<LeastInformativePolicy>();
-  throw std::invalid_argument("window policy \"" + std::string(name) +
-                              "\" is not allowed: it must be one of fifo, keep-first, "
-                              "least-informative");
+std::unique_ptr<WindowPolicy> make_window_policy(WindowPolicyKind kind) {
+  switch (kind) {
+    case WindowPolicyKind::kFifo: return std::make_unique<FifoPolicy>();
+    case WindowPolicyKind::kKeepFirst: return std::make_unique<KeepFirstPolicy>();
+    case WindowPolicyKind::kLeastInformative: return std::make_unique<LeastInformativePolicy>();
+  }
+  return std::make_unique<FifoPolicy>();  // unreachable: the switch is exhaustive (-Wswitch)
 }
 
 }  // namespace ehagp

@@ -8,6 +8,8 @@
 #include <sstream>
 #include <toml++/toml.h>
 
+#include "ehagp/common/field_error.hpp"
+#include "ehagp/common/name_table.hpp"
 #include "ehagp/common/number_format.hpp"
 #include "ehagp/scenario/scenario_fields.hpp"
 #include "ehagp/io/toml_type_name.hpp"
@@ -18,7 +20,9 @@ namespace {
 // Applies the fields present in a parsed document and remembers where each was.
 class TomlLoader {
  public:
-  TomlLoader(const toml::table& root, std::string source) : root_(root), source_(std::move(source)) {}
+  // with_lines: messages say "source:line: " (a file) or only "source: " (--set, one value per line).
+  TomlLoader(const toml::table& root, std::string source, bool with_lines)
+      : root_(root), source_(std::move(source)), with_lines_(with_lines) {}
 
   template <class T>
   void operator()(const char* section, const char* key, T& member, const char* doc) {
@@ -30,7 +34,7 @@ class TomlLoader {
     if (node == nullptr) return;
     const std::string name = std::string(section) + "." + key;
     consumed_.insert(name);
-    lines_[name] = static_cast<int>(node->source().begin.line);
+    lines_[name] = static_cast<long>(node->source().begin.line);
     assign(*node, name, member, doc);
   }
 
@@ -56,19 +60,22 @@ class TomlLoader {
     }
   }
 
-  // "file:line: " for a field name reported by a validate(), or "file: ".
-  std::string where(const std::string& message) const {
-    std::string best;
-    for (const auto& [name, line] : lines_) {
-      if (message.rfind(name, 0) == 0 && name.size() > best.size()) best = name;
-    }
-    if (best.empty()) return source_ + ": ";
-    return source_ + ":" + std::to_string(lines_.at(best)) + ": ";
+  // "file:line: " for the field a validate() named (the key as loaded, or its
+  // list entry "key[i]"), or "file: " for a field not in this document.
+  std::string where(const std::string& field) const {
+    auto it = lines_.find(field.substr(0, field.find('[')));
+    return it == lines_.end() ? at_line(0) : at_line(it->second);
   }
 
  private:
+  // "source:line: ", "source: " (line 0 or without lines), or nothing for an empty source.
+  std::string at_line(long line) const {
+    if (source_.empty()) return "";
+    return with_lines_ && line > 0 ? source_ + ":" + std::to_string(line) + ": " : source_ + ": ";
+  }
+
   [[noreturn]] void fail(const toml::node& node, const std::string& name, const std::string& what) const {
-    throw ConfigError(source_ + ":" + std::to_string(node.source().begin.line) + ": " + name + " " + what);
+    throw ConfigError(at_line(node.source().begin.line) + name + " " + what);
   }
 
   void assign(const toml::node& n, const std::string& name, double& m, const char* doc) const {
@@ -106,13 +113,14 @@ class TomlLoader {
     m = *s;
   }
 
-  void assign(const toml::node& n, const std::string& name, LevantDiscretization& m, const char* doc) const {
+  template <Mode E>
+  void assign(const toml::node& n, const std::string& name, E& m, const char* doc) const {
     std::string s;
     assign(n, name, s, doc);
     try {
-      m = parse_levant_discretization(s);
-    } catch (const std::invalid_argument& e) {
-      fail(n, name, "= \"" + s + "\" is not allowed (" + doc + ")");
+      m = parse_mode<E>(name, s);
+    } catch (const FieldError& e) {
+      throw ConfigError(at_line(n.source().begin.line) + e.what());
     }
   }
 
@@ -139,7 +147,8 @@ class TomlLoader {
   std::set<std::string> sections_;
   std::map<std::string, std::vector<std::string>> allowed_;
   std::set<std::string> consumed_;
-  std::map<std::string, int> lines_;
+  bool with_lines_;
+  std::map<std::string, long> lines_;
 };
 
 toml::table parse_or_throw(std::string_view text, const std::string& source) {
@@ -150,15 +159,15 @@ toml::table parse_or_throw(std::string_view text, const std::string& source) {
   }
 }
 
-void apply_table(Scenario& scenario, const toml::table& root, const std::string& source) {
+void apply_table(Scenario& scenario, const toml::table& root, const std::string& source, bool with_lines) {
   Scenario candidate = scenario;
-  TomlLoader loader(root, source);
+  TomlLoader loader(root, source, with_lines);
   visit_scenario_fields(candidate, loader);
   loader.check_unknown();
   try {
     candidate.validate();
-  } catch (const std::invalid_argument& e) {
-    throw ConfigError(loader.where(e.what()) + e.what());
+  } catch (const FieldError& e) {
+    throw ConfigError(loader.where(e.field()) + e.what());
   }
   scenario = std::move(candidate);
 }
@@ -195,7 +204,10 @@ class TomlDumper {
     return std::to_string(v);
   }
   static std::string format(const std::string& v) { return json_string(v); }  // TOML basic string
-  static std::string format(LevantDiscretization v) { return json_string(std::string(to_string(v))); }
+  template <Mode E>
+  static std::string format(E v) {
+    return json_string(std::string(mode_name(v)));
+  }
   template <class T>
   static std::string format(const std::vector<T>& v) {
     std::string s = "[";
@@ -210,7 +222,7 @@ class TomlDumper {
 }  // namespace
 
 void apply_toml(Scenario& scenario, std::string_view text, const std::string& source_name) {
-  apply_table(scenario, parse_or_throw(text, source_name), source_name);
+  apply_table(scenario, parse_or_throw(text, source_name), source_name, true);
 }
 
 Scenario load_scenario_file(const std::string& path, const Scenario& base) {
@@ -241,17 +253,17 @@ Scenario load_scenario_file(const std::string& path, const Scenario& base) {
       sec->erase("base");
     }
   }
-  apply_table(s, root, path);
+  apply_table(s, root, path, true);
   return s;
 }
 
-void apply_overrides(Scenario& scenario, const std::vector<std::string>& assignments) {
+void apply_overrides(Scenario& scenario, const std::vector<std::string>& assignments, const std::string& source) {
   toml::table root;
   for (const std::string& assignment : assignments) {
     const auto eq = assignment.find('=');
     const auto dot = assignment.find('.');
     if (eq == std::string::npos || dot == std::string::npos || dot > eq || dot == 0 || dot + 1 == eq) {
-      throw ConfigError("--set " + assignment + ": expected section.key=value, e.g. controller.lambda=30");
+      throw ConfigError(source + " " + assignment + ": expected section.key=value, e.g. controller.lambda=30");
     }
     const std::string section = assignment.substr(0, dot);
     const std::string key = assignment.substr(dot + 1, eq - dot - 1);
@@ -265,20 +277,12 @@ void apply_overrides(Scenario& scenario, const std::vector<std::string>& assignm
       sec.insert_or_assign(key, value);  // a bare word is a string
     }
   }
-  try {
-    apply_table(scenario, root, "--set");
-  } catch (const ConfigError& e) {
-    // A line number ("--set:1: ") locates nothing in a one-line value: drop it.
-    std::string msg = e.what();
-    const std::size_t digits = msg.find_first_not_of("0123456789", 6);
-    if (msg.rfind("--set:", 0) == 0 && digits != 6 && digits != std::string::npos && msg[digits] == ':') {
-      msg = "--set" + msg.substr(digits);
-    }
-    throw ConfigError(msg);
-  }
+  apply_table(scenario, root, source, false);  // a line number would locate nothing in a one-line value
 }
 
-void apply_override(Scenario& scenario, const std::string& assignment) { apply_overrides(scenario, {assignment}); }
+void apply_override(Scenario& scenario, const std::string& assignment, const std::string& source) {
+  apply_overrides(scenario, {assignment}, source);
+}
 
 std::string dump_scenario_toml(const Scenario& scenario) {
   Scenario copy = scenario;

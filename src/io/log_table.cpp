@@ -123,8 +123,8 @@ const std::vector<double>& LogTable::column(std::string_view name) const {
   throw std::out_of_range("log column \"" + std::string(name) + "\" was not read");
 }
 
-std::string log_column_of_feature(const std::string& feature) {
-  switch (parse_gp_feature(feature)) {
+std::string log_column_of_feature(GpFeature feature) {
+  switch (feature) {
     case GpFeature::kS: return "s";
     case GpFeature::kX: return "x_hat";
     case GpFeature::kXdot: return "xdot_hat";
@@ -134,10 +134,10 @@ std::string log_column_of_feature(const std::string& feature) {
     case GpFeature::kXdDot: return "xd_dot";
     case GpFeature::kXdDdot: return "xd_ddot";
   }
-  throw std::invalid_argument("unknown GP feature " + feature);
+  return "s";  // unreachable: the switch is exhaustive (-Wswitch)
 }
 
-std::vector<std::string> log_columns_for_pairs(const std::vector<std::string>& features) {
+std::vector<std::string> log_columns_for_pairs(const std::vector<GpFeature>& features) {
   std::vector<std::string> columns;
   auto add = [&](const std::string& c) {
     for (const auto& have : columns) {
@@ -145,23 +145,23 @@ std::vector<std::string> log_columns_for_pairs(const std::vector<std::string>& f
     }
     columns.push_back(c);
   };
-  for (const auto& f : features) add(log_column_of_feature(f));
+  for (const GpFeature f : features) add(log_column_of_feature(f));
   add("u");
   add("label");
   add("d_true");
   return columns;
 }
 
-LoggedGpPairs logged_gp_pairs(const LogTable& table, const std::vector<std::string>& features,
+LoggedGpPairs logged_gp_pairs(const LogTable& table, const std::vector<GpFeature>& features,
                               const std::string& source_name) {
   const std::vector<double>& label = table.column("label");
   const std::vector<double>& d_true = table.column("d_true");
   const std::vector<double>& u = table.column("u");
   std::vector<const std::vector<double>*> source;
   std::vector<bool> shifted;  // u_prev: the value of the row before
-  for (const auto& f : features) {
+  for (const GpFeature f : features) {
     source.push_back(&table.column(log_column_of_feature(f)));
-    shifted.push_back(parse_gp_feature(f) == GpFeature::kUPrev);
+    shifted.push_back(f == GpFeature::kUPrev);
   }
 
   const auto dim = static_cast<Eigen::Index>(features.size());

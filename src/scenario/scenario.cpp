@@ -1,10 +1,21 @@
 #include "ehagp/scenario/scenario.hpp"
 
+#include <array>
 #include <sstream>
 #include <stdexcept>
 
+#include "ehagp/common/field_error.hpp"
+#include "ehagp/common/number_format.hpp"
+
 namespace ehagp {
 namespace {
+
+// The controllers of the CLI, one per compensator.
+constexpr std::array<Named<CompensatorKind>, 3> kControllerNames{{
+    {"smc", CompensatorKind::kNone},
+    {"smc-gp", CompensatorKind::kGp},
+    {"smc-oracle", CompensatorKind::kOracle},
+}};
 
 Scenario paper_scenario() {
   Scenario s;  // every default is the paper's printed value
@@ -26,7 +37,7 @@ Scenario tuned_scenario() {
       "phi_k = max(phi, kappa_k Tc), a short GP window (10 pairs) and, for plain SMC, the best constant kappa; "
       "everything else as printed.";
   s.controller.smc.b_hat = 380.0;
-  s.controller.smc.boundary_layer = "sampled";
+  s.controller.smc.boundary_layer = BoundaryLayer::kSampled;
   s.controller.smc.kappa = 1.0e4;
   s.controller.gp.window = 10;
   return s;
@@ -66,7 +77,9 @@ void Scenario::validate() const {
     os << "trajectory reaches |x_d| = " << trajectory.max_abs_position_m()
        << " m, which is not allowed: it must stay below divergence.max_abs_position_m = "
        << simulation.divergence.max_abs_position_m << " m (the stroke)";
-    throw std::invalid_argument(os.str());
+    // Across pieces, so no one line of a file holds it: the loader names only the file.
+    throw FieldError("trajectory", shortest_double(trajectory.max_abs_position_m()),
+                     "below divergence.max_abs_position_m", os.str());
   }
 }
 
@@ -84,25 +97,20 @@ Scenario builtin_scenario(const std::string& name) {
   throw std::invalid_argument("scenario \"" + name + "\" is not built in: allowed are " + list);
 }
 
-std::vector<std::string> controller_names() { return {"smc", "smc-gp", "smc-oracle"}; }
+std::span<const Named<CompensatorKind>> controller_table() noexcept { return kControllerNames; }
+
+std::vector<std::string> controller_names() {
+  std::vector<std::string> out;
+  for (const auto& entry : kControllerNames) out.emplace_back(entry.name);
+  return out;
+}
 
 void select_controller(Scenario& scenario, const std::string& controller_name) {
-  if (controller_name == "smc") {
-    scenario.controller.compensator = "none";
-  } else if (controller_name == "smc-gp") {
-    scenario.controller.compensator = "gp";
-  } else if (controller_name == "smc-oracle") {
-    scenario.controller.compensator = "oracle";
-  } else {
-    throw std::invalid_argument("controller \"" + controller_name + "\" is not allowed: it must be one of smc, smc-gp, smc-oracle");
-  }
+  scenario.controller.compensator = parse_named(controller_table(), "controller", controller_name);
 }
 
 std::string controller_name(const Scenario& scenario) {
-  const std::string& c = scenario.controller.compensator;
-  if (c == "none") return "smc";
-  if (c == "oracle") return "smc-oracle";
-  return "smc-gp";
+  return std::string(name_in(controller_table(), scenario.controller.compensator));
 }
 
 }  // namespace ehagp

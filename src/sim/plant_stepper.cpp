@@ -10,7 +10,7 @@ namespace ehagp {
 
 PlantStepper::PlantStepper(const EhaPlant& plant, const SimulationParams& sim)
     : plant_(plant), h_(sim.plant_step_s()) {
-  if (sim.integrator == "cvode") {
+  if (sim.integrator == PlantIntegrator::kCvode) {
     CvodeOptions opts;
     opts.rtol = sim.cvode_rtol;
     opts.atol = {1e-12, 1e-12, 1e-10};  // m, m/s, m/s^2: far below the RK4 error at 500 Hz

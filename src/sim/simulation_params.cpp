@@ -1,12 +1,25 @@
 #include "ehagp/sim/simulation_params.hpp"
 
+#include <array>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
 
+#include "ehagp/common/field_error.hpp"
+#include "ehagp/common/number_format.hpp"
 #include "ehagp/common/validate.hpp"
 
 namespace ehagp {
+namespace {
+
+constexpr std::array<Named<PlantIntegrator>, 2> kIntegratorNames{{
+    {"rk4", PlantIntegrator::kRk4},
+    {"cvode", PlantIntegrator::kCvode},
+}};
+
+}  // namespace
+
+std::span<const Named<PlantIntegrator>> mode_names(PlantIntegrator) noexcept { return kIntegratorNames; }
 
 void DivergenceBounds::validate() const {
   require_positive("divergence.max_abs_position_m", max_abs_position_m);
@@ -22,13 +35,9 @@ void SimulationParams::validate() const {
     std::ostringstream os;
     os << "simulation.sim_rate_hz / simulation.control_rate_hz = " << sim_rate_hz << " / " << control_rate_hz
        << " = " << ratio << " is not allowed: the ratio must be an integer (the plant takes whole steps per tick)";
-    throw std::invalid_argument(os.str());
+    throw FieldError("simulation.sim_rate_hz", shortest_double(ratio), "an integer ratio to control_rate_hz", os.str());
   }
   require_in_range("simulation.duration_s", duration_s, 0.0, 1.0e6);
-  if (integrator != "rk4" && integrator != "cvode") {
-    throw std::invalid_argument("simulation.integrator = \"" + integrator +
-                                "\" is not allowed: it must be one of rk4, cvode");
-  }
   require_in_range("simulation.cvode_rtol", cvode_rtol, 1e-14, 1e-2);
   divergence.validate();
 }

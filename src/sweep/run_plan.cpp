@@ -100,11 +100,8 @@ std::vector<PlannedRun> plan_runs(const SweepSpec& spec, const Shard& shard) {
 
 Scenario scenario_for(const SweepSpec& spec, const PlannedRun& run) {
   Scenario s = spec.base;
-  try {
-    for (const AxisSetting& a : run.settings) apply_override(s, a.key + "=" + a.value.toml);
-  } catch (const ConfigError& e) {
-    throw ConfigError(without_set_prefix(e.what()));
-  }
+  // No source: the message is the run's failure reason as it stands.
+  for (const AxisSetting& a : run.settings) apply_override(s, a.key + "=" + a.value.toml, "");
   select_controller(s, run.controller);
   return s;
 }

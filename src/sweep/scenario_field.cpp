@@ -41,15 +41,4 @@ std::string allowed_fields_hint(const std::string& key) {
   return out;
 }
 
-std::string without_set_prefix(const std::string& message) {
-  const std::string prefix = "--set";
-  if (message.rfind(prefix, 0) != 0) return message;
-  std::size_t i = prefix.size();
-  if (i < message.size() && message[i] == ':') ++i;
-  while (i < message.size() && message[i] >= '0' && message[i] <= '9') ++i;
-  if (i < message.size() && message[i] == ':') ++i;
-  while (i < message.size() && message[i] == ' ') ++i;
-  return message.substr(i);
-}
-
 }  // namespace ehagp

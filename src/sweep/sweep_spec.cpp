@@ -242,21 +242,16 @@ class SpecParser {
     return *field;
   }
 
-  // apply_override's message, located in the spec.
-  [[noreturn]] void fail_override(const toml::node& n, const std::string& table, const ConfigError& e) const {
-    throw ConfigError(source_ + ":" + std::to_string(n.source().begin.line) + ": in [" + table + "]: " +
-                      without_set_prefix(e.what()));
+  // Where a value of [table] is, as the source of apply_override's messages.
+  std::string located(const toml::node& n, const std::string& table) const {
+    return source_ + ":" + std::to_string(n.source().begin.line) + ": in [" + table + "]";
   }
 
   void parse_set(const toml::table& t, SweepSpec& spec) {
     for (const Entry& e : entries(t, "set", false)) {
       check_key(e, "set", spec);
       const std::string assignment = e.key + "=" + toml_text(*e.node, "set." + e.key);
-      try {
-        apply_override(spec.base, assignment);
-      } catch (const ConfigError& err) {
-        fail_override(*e.node, "set", err);
-      }
+      apply_override(spec.base, assignment, located(*e.node, "set"));
       spec.fixed.push_back(assignment);
     }
   }
@@ -276,11 +271,7 @@ class SpecParser {
         AxisValue v = axis_value((*arr)[i], item);
         if (!seen.insert(v.toml).second) fail((*arr)[i], item, "= " + v.toml + " is listed twice: each value runs once");
         Scenario trial = spec.base;
-        try {
-          apply_override(trial, e.key + "=" + v.toml);
-        } catch (const ConfigError& err) {
-          fail_override((*arr)[i], "grid", err);
-        }
+        apply_override(trial, e.key + "=" + v.toml, located((*arr)[i], "grid"));
         axis.values.push_back(std::move(v));
       }
       spec.grid.push_back(std::move(axis));

@@ -32,14 +32,15 @@ class ControllerAllocation : public ::testing::TestWithParam<Case> {};
 TEST_P(ControllerAllocation, StepAllocatesNothing) {
   const Case& c = GetParam();
   ControllerParams p;
-  p.compensator = c.compensator;
-  p.label = c.label;
+  p.compensator = parse_mode<CompensatorKind>("controller.compensator", c.compensator);
+  p.label = parse_mode<LabelSource>("controller.label", c.label);
   p.smc.b_hat = 380.0;
-  p.smc.boundary_layer = "sampled";
+  p.smc.boundary_layer = BoundaryLayer::kSampled;
   p.smc.u_max_V = 10.0;
   p.gp.window = 30;  // fills after 31 ticks: most of the 1000 run with a full window
-  p.gp.policy = c.policy;
-  p.gp.features = c.features;
+  p.gp.policy = parse_mode<WindowPolicyKind>("gp.policy", c.policy);
+  p.gp.features.clear();
+  for (const std::string& f : c.features) p.gp.features.push_back(parse_mode<GpFeature>("gp.features", f));
   p.gp.feature_scales.assign(c.features.size(), 1.0);
   SmcController ctrl(p, TrajectoryParams{}, 0.01);
 

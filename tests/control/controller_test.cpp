@@ -31,14 +31,14 @@ Ref paper_ref(double t) {
 
 ControllerParams base_params(const char* compensator) {
   ControllerParams p;
-  p.compensator = compensator;
+  p.compensator = parse_mode<CompensatorKind>("controller.compensator", compensator);
   p.smc.lambda = 25.0;
   p.smc.phi = 0.8;
   p.smc.eta = 0.5;
   p.smc.kappa = 0.5;
   p.smc.b_hat = 380.0;
   p.smc.f_hat = 1.5;  // non-zero, so its sign in eq. (12) is checked
-  p.smc.boundary_layer = "fixed";
+  p.smc.boundary_layer = BoundaryLayer::kFixed;
   return p;
 }
 
@@ -108,7 +108,7 @@ TEST(SmcController, GpFirstTickUsesThePriorVariance) {
   // Empty GP: d_hat = prior mean 0, sigma_d = sigma_f = 3, so (Algorithm 1
   // lines 11-12) delta = 0 + 2*3 and kappa = eta + 0 + 6 = 6.5.
   ControllerParams p = base_params("gp");
-  p.smc.boundary_layer = "sampled";
+  p.smc.boundary_layer = BoundaryLayer::kSampled;
   const double tc = 0.5;  // long period: kappa Tc = 3.25 > phi = 0.8, so the sampled rule acts
   SmcController c(p, TrajectoryParams{}, tc);
   const double t = 3.0, y = 0.041;
@@ -123,7 +123,7 @@ TEST(SmcController, GpFirstTickUsesThePriorVariance) {
 
 TEST(SmcController, SampledBoundaryLayerKeepsPhiWhenLarger) {
   ControllerParams p = base_params("gp");
-  p.smc.boundary_layer = "sampled";
+  p.smc.boundary_layer = BoundaryLayer::kSampled;
   SmcController c(p, TrajectoryParams{}, kTc);  // kappa Tc = 0.065 < 0.8
   const ControlOutput out = c.step({3.0, 0.041});
   EXPECT_EQ(out.phi, 0.8);
@@ -180,7 +180,7 @@ TEST(SmcController, EstimateDifferenceLabelOfThePreviousTick) {
 
 TEST(SmcController, OracleLabel) {
   ControllerParams p = base_params("gp");
-  p.label = "oracle";
+  p.label = LabelSource::kOracle;
   SmcController c(p, TrajectoryParams{}, kTc);
   const ControlOutput o1 = c.step({3.0, 0.038, 4.0});
   const ControlOutput o2 = c.step({3.01, 0.0384, -7.0});
@@ -195,9 +195,7 @@ TEST(SmcController, NoGpForOtherCompensators) {
 }
 
 TEST(SmcController, RejectsBadParameters) {
-  ControllerParams p = base_params("gpp");
-  EXPECT_THROW(SmcController(p, TrajectoryParams{}, kTc), std::invalid_argument);
-  p = base_params("gp");
+  ControllerParams p = base_params("gp");
   EXPECT_THROW(SmcController(p, TrajectoryParams{}, 0.0), std::invalid_argument);
   p.smc.lambda = -1;
   EXPECT_THROW(SmcController(p, TrajectoryParams{}, kTc), std::invalid_argument);
@@ -219,7 +217,7 @@ std::vector<std::uint64_t> bits(const ControlOutput& o) {
 ControllerParams tuned_like(const char* compensator) {
   ControllerParams p = base_params(compensator);
   p.smc.f_hat = 0.0;
-  p.smc.boundary_layer = "sampled";
+  p.smc.boundary_layer = BoundaryLayer::kSampled;
   p.gp.window = 30;
   return p;
 }

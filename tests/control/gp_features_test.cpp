@@ -13,9 +13,15 @@
 namespace ehagp {
 namespace {
 
+std::vector<GpFeature> parse_all(const std::vector<std::string>& names) {
+  std::vector<GpFeature> out;
+  for (const std::string& n : names) out.push_back(parse_mode<GpFeature>("gp.features", n));
+  return out;
+}
+
 std::string map_error(const std::vector<std::string>& names, const std::vector<double>& scales) {
   try {
-    FeatureMap m(names, scales);
+    FeatureMap m(parse_all(names), scales);
   } catch (const std::invalid_argument& e) {
     return e.what();
   }
@@ -34,9 +40,9 @@ TEST(FeatureMap, ParsingErrors) {
       {nine, std::vector<double>(9, 1.0), {"gp.features", "9 entries"}},
       {{"s", "x"}, {1.0}, {"gp.feature_scales", "1 entries", "(2)"}},
       {{"s"}, {1.0, 1.0}, {"gp.feature_scales"}},
-      {{"q"}, {1.0}, {"\"q\"", "not a feature", "s, x, xdot"}},
-      {{"S"}, {1.0}, {"\"S\"", "not a feature"}},  // names are case-sensitive
-      {{""}, {1.0}, {"not a feature"}},
+      {{"q"}, {1.0}, {"gp.features = \"q\"", "not allowed", "one of s, x, xdot, xddot, u_prev, xd, xd_dot, xd_ddot"}},
+      {{"S"}, {1.0}, {"\"S\"", "not allowed", "did you mean \"s\""}},  // names are case-sensitive
+      {{""}, {1.0}, {"not allowed"}},
       {{"x", "x"}, {1.0, 2.0}, {"\"x\"", "twice"}},
       {{"s", "x"}, {1.0, 0.0}, {"gp.feature_scales[1]", "> 0"}},
       {{"s"}, {-2.0}, {"gp.feature_scales[0]", "> 0"}},
@@ -53,13 +59,13 @@ TEST(FeatureMap, ParsingErrors) {
 
 TEST(FeatureMap, ParseAndNameRoundTrip) {
   for (const char* n : {"s", "x", "xdot", "xddot", "u_prev", "xd", "xd_dot", "xd_ddot"}) {
-    EXPECT_EQ(gp_feature_name(parse_gp_feature(n)), n);
+    EXPECT_EQ(mode_name(parse_mode<GpFeature>("gp.features", n)), n);
   }
-  EXPECT_THROW(parse_gp_feature("jerk"), std::invalid_argument);
+  EXPECT_THROW(parse_mode<GpFeature>("gp.features", "jerk"), std::invalid_argument);
 }
 
 TEST(FeatureMap, ScaledVectorInTheGivenOrder) {
-  const FeatureMap m({"xd_ddot", "s", "u_prev", "x", "xdot", "xddot", "xd", "xd_dot"},
+  const FeatureMap m(parse_all({"xd_ddot", "s", "u_prev", "x", "xdot", "xddot", "xd", "xd_dot"}),
                      {2.0, 3.0, 0.5, 10.0, 100.0, 1000.0, -1.0 * -1.0, 4.0});
   ASSERT_EQ(m.dim(), 8U);
   FeatureSignals sig;
@@ -82,7 +88,7 @@ TEST(FeatureMap, ScaledVectorInTheGivenOrder) {
 }
 
 TEST(FeatureMap, PaperDefaultIsSAlone) {
-  const FeatureMap m({"s"}, {1.0});
+  const FeatureMap m({GpFeature::kS}, {1.0});
   FeatureSignals sig;
   sig.s = -0.37;
   sig.x_hat = {9.0, 9.0, 9.0};

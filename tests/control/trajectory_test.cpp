@@ -22,7 +22,7 @@ TrajectoryParams cosine_params() {
 
 TrajectoryParams sine_params() {
   TrajectoryParams p;
-  p.kind = "sine";
+  p.kind = TrajectoryKind::kSine;
   p.amplitude_m = 0.15;
   p.period_s = 4.0;
   p.offset_m = 0.05;
@@ -31,7 +31,7 @@ TrajectoryParams sine_params() {
 
 TrajectoryParams p2p_params() {
   TrajectoryParams p;
-  p.kind = "point-to-point";
+  p.kind = TrajectoryKind::kPointToPoint;
   p.start_m = -0.1;
   p.end_m = 0.3;
   p.start_time_s = 1.0;
@@ -52,9 +52,9 @@ void expect_derivatives_match(const TrajectoryParams& params, const std::vector<
     const double fd_j = (a.acceleration - b.acceleration) / (2 * h);
     // Truncation h^2 f'''/6 plus rounding eps |f| / h; the scales below bound both.
     const auto tol = [&](double scale) { return 1e-6 * (1.0 + scale); };
-    EXPECT_NEAR(r.velocity, fd_v, tol(std::abs(r.velocity))) << params.kind << " t = " << t;
-    EXPECT_NEAR(r.acceleration, fd_a, tol(std::abs(r.acceleration))) << params.kind << " t = " << t;
-    EXPECT_NEAR(r.jerk, fd_j, tol(std::abs(r.jerk))) << params.kind << " t = " << t;
+    EXPECT_NEAR(r.velocity, fd_v, tol(std::abs(r.velocity))) << mode_name(params.kind) << " t = " << t;
+    EXPECT_NEAR(r.acceleration, fd_a, tol(std::abs(r.acceleration))) << mode_name(params.kind) << " t = " << t;
+    EXPECT_NEAR(r.jerk, fd_j, tol(std::abs(r.jerk))) << mode_name(params.kind) << " t = " << t;
   }
 }
 
@@ -155,9 +155,6 @@ TEST(Trajectory, RejectsBadParameters) {
     return "(no error)";
   };
   TrajectoryParams p;
-  p.kind = "square";
-  EXPECT_NE(message(p).find("trajectory.kind"), std::string::npos) << message(p);
-  p = {};
   p.period_s = 0.0;
   EXPECT_NE(message(p).find("trajectory.period_s"), std::string::npos) << message(p);
   p = p2p_params();

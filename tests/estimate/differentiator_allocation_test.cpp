@@ -14,7 +14,7 @@ namespace ehagp {
 namespace {
 
 TEST(DifferentiatorAllocation, UpdateDoesNotAllocate) {
-  for (const char* kind : {"levant", "backward-difference", "high-gain"}) {
+  for (const auto kind : {DifferentiatorKind::kLevant, DifferentiatorKind::kBackwardDifference, DifferentiatorKind::kHighGain}) {
     for (auto disc : {LevantDiscretization::kExplicitEuler, LevantDiscretization::kProper, LevantDiscretization::kImplicit}) {
       DifferentiatorParams p;
       p.kind = kind;
@@ -28,7 +28,7 @@ TEST(DifferentiatorAllocation, UpdateDoesNotAllocate) {
         t += tau;
         d->update(std::sin(t), tau);
       }
-      EXPECT_EQ(counter.count(), 0) << kind << " " << to_string(disc);
+      EXPECT_EQ(counter.count(), 0) << mode_name(kind) << " " << mode_name(disc);
     }
   }
 }

@@ -22,11 +22,11 @@ std::vector<Scheme> schemes(int order, double lipschitz) {
                            {"proper", levant(order, lipschitz, LevantDiscretization::kProper)},
                            {"implicit", levant(order, lipschitz, LevantDiscretization::kImplicit)}};
   DifferentiatorParams bd;
-  bd.kind = "backward-difference";
+  bd.kind = DifferentiatorKind::kBackwardDifference;
   bd.order = order;
   s.push_back({"backward-difference", bd});
   DifferentiatorParams hg;
-  hg.kind = "high-gain";
+  hg.kind = DifferentiatorKind::kHighGain;
   hg.order = order;
   hg.high_gain_bandwidth_rad_s = 50.0;
   s.push_back({"high-gain", hg});
@@ -77,7 +77,7 @@ void run() {
     // Noise: tau small enough for the noise term to dominate.
     for (double noise : {1e-2, 1e-3, 1e-4, 1e-5}) {
       for (const auto& s : schemes(n, 1.0)) {
-        if (s.params.kind != "levant") continue;
+        if (s.params.kind != DifferentiatorKind::kLevant) continue;
         RunOptions o;
         o.tau = 2.5e-4;
         o.duration = 25.0;

@@ -23,10 +23,6 @@ TEST(DifferentiatorParams, DefaultsAreValid) { EXPECT_NO_THROW(DifferentiatorPar
 
 TEST(DifferentiatorParams, MessagesNameFieldAndValue) {
   DifferentiatorParams p;
-  p.kind = "kalman";
-  EXPECT_NE(message_of(p).find("differentiator.kind = \"kalman\""), std::string::npos);
-  EXPECT_NE(message_of(p).find("high-gain"), std::string::npos);
-  p = {};
   p.order = 6;
   EXPECT_NE(message_of(p).find("differentiator.order = 6"), std::string::npos);
   p.order = 0;
@@ -42,7 +38,7 @@ TEST(DifferentiatorParams, MessagesNameFieldAndValue) {
   p.substeps = 4;
   EXPECT_NE(message_of(p).find("differentiator.substeps = 4"), std::string::npos);
   p = {};
-  p.kind = "high-gain";
+  p.kind = DifferentiatorKind::kHighGain;
   p.high_gain_bandwidth_rad_s = 0.0;
   EXPECT_NE(message_of(p).find("differentiator.high_gain_bandwidth_rad_s = 0"), std::string::npos);
   p.high_gain_bandwidth_rad_s = 10.0;
@@ -58,20 +54,20 @@ TEST(DifferentiatorParams, FactoryValidates) {
 
 TEST(LevantDiscretizationNames, RoundTripAndListAllowedNames) {
   for (auto d : {LevantDiscretization::kExplicitEuler, LevantDiscretization::kProper, LevantDiscretization::kImplicit}) {
-    EXPECT_EQ(parse_levant_discretization(to_string(d)), d);
+    EXPECT_EQ(parse_mode<LevantDiscretization>("d", mode_name(d)), d);
   }
-  EXPECT_EQ(parse_levant_discretization("euler"), LevantDiscretization::kExplicitEuler);
+  EXPECT_EQ(parse_mode<LevantDiscretization>("d", "euler"), LevantDiscretization::kExplicitEuler);
   try {
-    parse_levant_discretization("rk4");
+    parse_mode<LevantDiscretization>("differentiator.discretization", "rk4");
     FAIL() << "no exception";
   } catch (const std::invalid_argument& e) {
     const std::string m = e.what();
-    EXPECT_NE(m.find("\"rk4\""), std::string::npos);
-    for (const char* name : {"\"euler\"", "\"proper\"", "\"implicit\""}) EXPECT_NE(m.find(name), std::string::npos);
+    EXPECT_NE(m.find("differentiator.discretization = \"rk4\""), std::string::npos);
+    EXPECT_NE(m.find("one of euler, proper, implicit"), std::string::npos) << m;
   }
 }
 
-class EveryKind : public ::testing::TestWithParam<std::pair<std::string, LevantDiscretization>> {
+class EveryKind : public ::testing::TestWithParam<std::pair<DifferentiatorKind, LevantDiscretization>> {
  protected:
   std::unique_ptr<Differentiator> make(int order) const {
     DifferentiatorParams p;
@@ -116,11 +112,11 @@ TEST_P(EveryKind, RejectsBadSamplesAndResets) {
 
 INSTANTIATE_TEST_SUITE_P(
     Kinds, EveryKind,
-    ::testing::Values(std::pair{std::string("levant"), LevantDiscretization::kExplicitEuler},
-                      std::pair{std::string("levant"), LevantDiscretization::kProper},
-                      std::pair{std::string("levant"), LevantDiscretization::kImplicit},
-                      std::pair{std::string("backward-difference"), LevantDiscretization::kProper},
-                      std::pair{std::string("high-gain"), LevantDiscretization::kProper}));
+    ::testing::Values(std::pair{DifferentiatorKind::kLevant, LevantDiscretization::kExplicitEuler},
+                      std::pair{DifferentiatorKind::kLevant, LevantDiscretization::kProper},
+                      std::pair{DifferentiatorKind::kLevant, LevantDiscretization::kImplicit},
+                      std::pair{DifferentiatorKind::kBackwardDifference, LevantDiscretization::kProper},
+                      std::pair{DifferentiatorKind::kHighGain, LevantDiscretization::kProper}));
 
 }  // namespace
 }  // namespace ehagp

@@ -37,13 +37,13 @@ TEST(LevantNoise, ErrorsWithinLevantBounds) {
         for (int i = 0; i <= n; ++i) {
           const double scale = std::pow(lipschitz, double(i) / (n + 1)) * std::pow(eps[k], double(n + 1 - i) / (n + 1));
           normalized[k][i] = e[i] / scale;
-          EXPECT_LE(normalized[k][i], kMu[n][i]) << to_string(disc) << " n=" << n << " i=" << i << " eps=" << eps[k];
+          EXPECT_LE(normalized[k][i], kMu[n][i]) << mode_name(disc) << " n=" << n << " i=" << i << " eps=" << eps[k];
         }
       }
       for (int i = 0; i <= n; ++i) {
         const double ratio = normalized[0][i] / normalized[1][i];
-        EXPECT_GT(ratio, 1.0 / 3.0) << to_string(disc) << " n=" << n << " i=" << i;
-        EXPECT_LT(ratio, 3.0) << to_string(disc) << " n=" << n << " i=" << i;
+        EXPECT_GT(ratio, 1.0 / 3.0) << mode_name(disc) << " n=" << n << " i=" << i;
+        EXPECT_LT(ratio, 3.0) << mode_name(disc) << " n=" << n << " i=" << i;
       }
     }
   }
@@ -58,7 +58,7 @@ TEST(LevantNoise, BackwardDifferencesAmplifyNoiseWhereLevantDoesNot) {
   o.measure_from = 10.0;
   o.noise = 1e-4;
   DifferentiatorParams bd;
-  bd.kind = "backward-difference";
+  bd.kind = DifferentiatorKind::kBackwardDifference;
   bd.order = 2;
   auto backward = make_differentiator(bd);
   auto levant = make_differentiator(test::levant(2, 1.0, LevantDiscretization::kProper));

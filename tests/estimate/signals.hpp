@@ -75,7 +75,7 @@ inline Errors worst_errors(Differentiator& d, const Signal& f, const RunOptions&
 inline DifferentiatorParams levant(int order, double lipschitz, LevantDiscretization discretization,
                                    int substeps = 1) {
   DifferentiatorParams p;
-  p.kind = "levant";
+  p.kind = DifferentiatorKind::kLevant;
   p.order = order;
   p.lipschitz = lipschitz;
   p.discretization = discretization;

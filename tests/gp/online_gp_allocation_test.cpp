@@ -35,7 +35,7 @@ void expect_no_allocation(const char* policy, std::size_t dim, PriorMean mean) {
   hp.lengthscales.assign(dim, 5.0);
   GpNumericalOptions options;
   options.consistency_check_interval = 10;  // the periodic check too
-  OnlineGp gp(dim, 32, hp, make_window_policy(policy), std::move(mean), options);
+  OnlineGp gp(dim, 32, hp, make_window_policy(parse_mode<WindowPolicyKind>("policy", policy)), std::move(mean), options);
   std::vector<double> x(dim), bad(dim, std::nan(""));
   long count;
   {

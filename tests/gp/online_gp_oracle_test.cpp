@@ -56,7 +56,7 @@ TEST(OnlineGpOracle, MatchesScikitLearn) {
     for (std::size_t k = 0; k < set.ops.size(); ++k) {
       const auto& op = set.ops[k];
       if (op.is_add) {
-        const auto expected = set.policy == "keep-first" && offered >= set.capacity
+        const auto expected = set.policy == WindowPolicyKind::kKeepFirst && offered >= set.capacity
                                   ? GpAddResult::kRejectedFull
                                   : GpAddResult::kAdded;
         ASSERT_EQ(gp.add(op.x, op.y), expected) << "operation " << k;

@@ -69,11 +69,11 @@ TEST(OnlineGp, ConstructorRejectsBadArguments) {
 }
 
 TEST(WindowPolicy, FactoryKnowsTheThreeNames) {
-  EXPECT_EQ(make_window_policy("fifo")->name(), "fifo");
-  EXPECT_EQ(make_window_policy("keep-first")->name(), "keep-first");
-  EXPECT_EQ(make_window_policy("least-informative")->name(), "least-informative");
-  const std::string msg = message_of([] { make_window_policy("lifo"); });
-  EXPECT_NE(msg.find("lifo"), std::string::npos);
+  EXPECT_EQ(make_window_policy(WindowPolicyKind::kFifo)->name(), "fifo");
+  EXPECT_EQ(make_window_policy(WindowPolicyKind::kKeepFirst)->name(), "keep-first");
+  EXPECT_EQ(make_window_policy(WindowPolicyKind::kLeastInformative)->name(), "least-informative");
+  const std::string msg = message_of([] { parse_mode<WindowPolicyKind>("gp.policy", "lifo"); });
+  EXPECT_NE(msg.find("gp.policy = \"lifo\""), std::string::npos);
   EXPECT_NE(msg.find("fifo, keep-first, least-informative"), std::string::npos);
   EXPECT_EQ(OnlineGp(1, 3, GpHyperparameters{}).policy().name(), "fifo");  // null = FIFO
 }
@@ -184,7 +184,7 @@ TEST(OnlineGp, LatentVarianceIsNeverNegative) {
 }
 
 TEST(OnlineGp, KeepFirstStopsAtCapacity) {
-  OnlineGp gp(1, 4, GpHyperparameters{}, make_window_policy("keep-first"));
+  OnlineGp gp(1, 4, GpHyperparameters{}, make_window_policy(WindowPolicyKind::kKeepFirst));
   for (int i = 0; i < 4; ++i) EXPECT_EQ(gp.add(Vec{10.0 * i}, i), GpAddResult::kAdded);
   EXPECT_EQ(gp.add(Vec{99.0}, 1.0), GpAddResult::kRejectedFull);
   EXPECT_EQ(gp.size(), 4u);
@@ -228,7 +228,7 @@ TEST(OnlineGp, LeastInformativeDropsTheSmallestLeaveOneOutVariance) {
   hp.noise_std = 0.2;
   hp.lengthscales = {1.0};
   const std::size_t capacity = 8;
-  OnlineGp gp(1, capacity, hp, make_window_policy("least-informative"));
+  OnlineGp gp(1, capacity, hp, make_window_policy(WindowPolicyKind::kLeastInformative));
   test::DenseGp ref{{}, {}, hp};
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> u(-4.0, 4.0);

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "ehagp/gp/gp_hyperparameters.hpp"
+#include "ehagp/gp/window_policy.hpp"
 
 namespace ehagp::test {
 
@@ -28,7 +29,7 @@ struct ReferenceSet {
   std::string name;
   std::size_t dim = 0;
   std::size_t capacity = 0;
-  std::string policy;
+  WindowPolicyKind policy = WindowPolicyKind::kFifo;
   GpHyperparameters hyperparameters;
   double prior_mean = 0.0;
   std::vector<ReferenceOp> ops;
@@ -74,7 +75,7 @@ inline ReferenceSet load_reference_set(const std::filesystem::path& path) {
   }
   set.dim = std::stoul(meta.at("dim"));
   set.capacity = std::stoul(meta.at("capacity"));
-  set.policy = meta.at("policy");
+  set.policy = parse_mode<WindowPolicyKind>("policy", meta.at("policy"));
   set.hyperparameters.noise_std = std::stod(meta.at("noise_std"));
   set.hyperparameters.signal_std = std::stod(meta.at("signal_std"));
   set.hyperparameters.lengthscales = split_numbers(meta.at("lengthscales"), ';');

@@ -143,7 +143,7 @@ std::vector<BadInput> log_rows() {
       row("log_bad_cell", "@log_bad_cell.csv", {"@log_bad_cell.csv:4: ", "column u", "\"high\"", "not a number"}),
       row("log_missing_file", "@does_not_exist.csv", {"cannot open the log"}),
       row("log_unknown_feature", "@log_short.csv --features s,pressure", {"--features", "pressure", "u_prev"}),
-      row("log_unknown_prior_mean", "@log_short.csv --prior-mean magic", {"--prior-mean", "zero or held-input"}),
+      row("log_unknown_prior_mean", "@log_short.csv --prior-mean magic", {"--prior-mean", "\"magic\"", "one of zero, held-input"}),
       row("log_max_points", "@log_short.csv --max-points 0", {"--max-points", ">= 2"}),
   };
 }

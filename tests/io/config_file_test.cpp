@@ -31,7 +31,7 @@ namespace fs = std::filesystem;
 // Field-by-field comparison through the one field list.
 
 using FieldValue = std::variant<double, std::int64_t, std::uint64_t, std::string, std::vector<double>,
-                                std::vector<std::string>, LevantDiscretization>;
+                                std::vector<std::string>>;
 
 struct Field {
   std::string name;
@@ -44,9 +44,14 @@ struct Collector {
   void operator()(const char* section, const char* key, T& member, const char* /*doc*/) {
     FieldValue v;
     if constexpr (std::is_same_v<T, double> || std::is_same_v<T, std::string> ||
-                  std::is_same_v<T, std::vector<double>> || std::is_same_v<T, std::vector<std::string>> ||
-                  std::is_same_v<T, LevantDiscretization>) {
+                  std::is_same_v<T, std::vector<double>> || std::is_same_v<T, std::vector<std::string>>) {
       v = member;
+    } else if constexpr (Mode<T>) {  // compared by name
+      v = std::string(mode_name(member));
+    } else if constexpr (std::is_same_v<T, std::vector<GpFeature>>) {
+      std::vector<std::string> names;
+      for (const GpFeature f : member) names.emplace_back(mode_name(f));
+      v = names;
     } else if constexpr (std::is_signed_v<T>) {
       v = static_cast<std::int64_t>(member);
     } else {
@@ -145,7 +150,7 @@ TEST(ConfigRoundTrip, UnusualValuesSurviveTheDump) {
   s.controller.smc.b_hat = 1e-300;
   s.trajectory.offset_m = -1e-17;
   s.sensor.seed = 1234567890123ULL;
-  s.controller.gp.features = {"s", "xdot", "u_prev"};
+  s.controller.gp.features = {GpFeature::kS, GpFeature::kXdot, GpFeature::kUPrev};
   s.controller.gp.feature_scales = {1.0, 0.5, 3.0};
   s.controller.gp.hyper.lengthscales = {50.0, 1.0 / 3.0, 7.0};
   s.controller.differentiator.discretization = LevantDiscretization::kImplicit;
@@ -423,23 +428,23 @@ TEST(ApplyOverride, Number) {
 TEST(ApplyOverride, BareWordIsAString) {
   Scenario s;
   apply_override(s, "trajectory.kind=sine");
-  EXPECT_EQ(s.trajectory.kind, "sine");
+  EXPECT_EQ(s.trajectory.kind, TrajectoryKind::kSine);
   apply_override(s, "trajectory.kind=\"point-to-point\"");
-  EXPECT_EQ(s.trajectory.kind, "point-to-point");
+  EXPECT_EQ(s.trajectory.kind, TrajectoryKind::kPointToPoint);
   apply_override(s, "controller.boundary_layer=sampled");
-  EXPECT_EQ(s.controller.smc.boundary_layer, "sampled");
+  EXPECT_EQ(s.controller.smc.boundary_layer, BoundaryLayer::kSampled);
   apply_override(s, "differentiator.discretization=euler");
   EXPECT_EQ(s.controller.differentiator.discretization, LevantDiscretization::kExplicitEuler);
 }
 
 TEST(ApplyOverride, ArrayWithTwoFeatures) {
   Scenario s;
-  s.controller.gp.features = {"s", "x"};
+  s.controller.gp.features = {GpFeature::kS, GpFeature::kX};
   s.controller.gp.feature_scales = {1.0, 1.0};
   apply_override(s, "gp.lengthscales=[1.0, 2.0]");
   EXPECT_EQ(s.controller.gp.hyper.lengthscales, (std::vector<double>{1.0, 2.0}));
   apply_override(s, "gp.features=[\"xdot\", \"s\"]");
-  EXPECT_EQ(s.controller.gp.features, (std::vector<std::string>{"xdot", "s"}));
+  EXPECT_EQ(s.controller.gp.features, (std::vector<GpFeature>{GpFeature::kXdot, GpFeature::kS}));
 }
 
 TEST(ApplyOverride, ScalarForAListIsAListOfOne) {
@@ -507,7 +512,7 @@ TEST(ApplyOverrides, RelatedFieldsTogether) {
   // applied together with the scales and lengthscales, the set is valid.
   Scenario s;
   apply_overrides(s, {"gp.features=[\"s\", \"x\"]", "gp.feature_scales=[1.0, 2.0]", "gp.lengthscales=[5.0, 6.0]"});
-  EXPECT_EQ(s.controller.gp.features, (std::vector<std::string>{"s", "x"}));
+  EXPECT_EQ(s.controller.gp.features, (std::vector<GpFeature>{GpFeature::kS, GpFeature::kX}));
   EXPECT_EQ(s.controller.gp.feature_scales, (std::vector<double>{1.0, 2.0}));
   EXPECT_EQ(s.controller.gp.hyper.lengthscales, (std::vector<double>{5.0, 6.0}));
 }

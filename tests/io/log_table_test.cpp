@@ -113,7 +113,7 @@ TEST(LoggedGpPairs, PairTheLabelWithTheFeaturesOfTheTickBefore) {
       "0.125,30,,102,9\n"  // row 2: missing label -> pair (row 1, row 2) dropped
       "0.0625,40,3,103,nan\n"  // row 3
       "1,50,4,104,11\n";   // row 4: its features are row 3's, xdot_hat NaN -> dropped when xdot is a feature
-  const std::vector<std::string> features{"s", "u_prev"};
+  const std::vector<GpFeature> features{GpFeature::kS, GpFeature::kUPrev};
   const LogTable t = read_text(text, log_columns_for_pairs(features));
   const LoggedGpPairs p = logged_gp_pairs(t, features, "log.csv");
   EXPECT_EQ(p.ticks, 5U);
@@ -132,7 +132,7 @@ TEST(LoggedGpPairs, PairTheLabelWithTheFeaturesOfTheTickBefore) {
   EXPECT_EQ(p.features(2, 1), 30.0);
   EXPECT_EQ(p.d_true(2), 104.0);
 
-  const std::vector<std::string> with_velocity{"xdot"};
+  const std::vector<GpFeature> with_velocity{GpFeature::kXdot};
   const LogTable tv = read_text(text, log_columns_for_pairs(with_velocity));
   const LoggedGpPairs pv = logged_gp_pairs(tv, with_velocity, "log.csv");
   ASSERT_EQ(pv.labels.size(), 2) << "the pair whose feature row has xdot_hat = nan is dropped";
@@ -141,13 +141,9 @@ TEST(LoggedGpPairs, PairTheLabelWithTheFeaturesOfTheTickBefore) {
 }
 
 TEST(LoggedGpPairs, NoCompletePairIsAnInputError) {
-  const std::vector<std::string> features{"s"};
+  const std::vector<GpFeature> features{GpFeature::kS};
   const LogTable t = read_text("s,u,label,d_true\n1,2,,4\n1,2,,4\n", log_columns_for_pairs(features));
   EXPECT_THROW(logged_gp_pairs(t, features, "log.csv"), InputError);
-}
-
-TEST(LoggedGpPairs, UnknownFeatureIsRejected) {
-  EXPECT_THROW(log_columns_for_pairs({"s", "pressure"}), std::invalid_argument);
 }
 
 // A real run streamed to log.csv and read back: every feature, label and
@@ -162,7 +158,7 @@ TEST(LoggedGpPairs, ReadBackARealLogExactly) {
   const std::string path = (dir / "log.csv").string();
   write_log_csv(path, run.record);
 
-  const std::vector<std::string> features{"s", "xdot", "u_prev"};
+  const std::vector<GpFeature> features{GpFeature::kS, GpFeature::kXdot, GpFeature::kUPrev};
   const LogTable t = LogTable::read_file(path, log_columns_for_pairs(features));
   const LoggedGpPairs p = logged_gp_pairs(t, features, path);
   const auto& rows = run.record.ticks;

@@ -1,3 +1,5 @@
 # Tests of the scenario piece: ehagp_add_test(<name> <sources>...).
 ehagp_add_test(scenario_metrics_test metrics_test.cpp)
 target_link_libraries(scenario_metrics_test PRIVATE ehagp_io)
+ehagp_add_test(scenario_modes_test modes_test.cpp)
+target_link_libraries(scenario_modes_test PRIVATE ehagp_io)

@@ -152,7 +152,7 @@ TEST(SweepSpec, ScenarioForAppliesSettingsAndController) {
   const auto plan = plan_runs(s);
   const Scenario sc = scenario_for(s, plan[9]);
   EXPECT_EQ(controller_name(sc), "smc-gp");
-  EXPECT_EQ(sc.controller.gp.policy, "keep-first");
+  EXPECT_EQ(sc.controller.gp.policy, WindowPolicyKind::kKeepFirst);
   EXPECT_DOUBLE_EQ(sc.plant.load_mass_kg, std::stod(plan[9].settings[2].value.toml));
   EXPECT_EQ(sc.sensor.seed, std::stoull(plan[9].settings[4].value.toml));
 }

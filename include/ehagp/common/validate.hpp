@@ -1,6 +1,6 @@
 #pragma once
-// Parameter checks shared by every piece's validate(): each throws
-// std::invalid_argument naming the field, the value and what is allowed.
+// Parameter checks shared by every piece's validate(): each throws FieldError
+// (a std::invalid_argument) naming the field, the value and what is allowed.
 
 #include <string_view>
 

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "ehagp/control/compensator.hpp"
+#include "ehagp/control/controller_modes.hpp"
 #include "ehagp/control/gp_features.hpp"
 #include "ehagp/control/smc_params.hpp"
 #include "ehagp/control/trajectory.hpp"
@@ -28,23 +29,20 @@ inline constexpr std::size_t kMaxGpWindow = 5000;
 
 struct GpCompensatorParams {
   std::size_t window = 100;                        // capacity N of the online data set, 1..kMaxGpWindow
-  std::string policy = "fifo";                     // window policy, see make_window_policy
+  WindowPolicyKind policy = WindowPolicyKind::kFifo;  // see make_window_policy
   GpHyperparameters hyper;                         // sigma_eps, sigma_f, gamma (eq. 14)
-  std::vector<std::string> features{"s"};          // GP input (paper: s)
+  std::vector<GpFeature> features{GpFeature::kS};  // GP input (paper: s)
   std::vector<double> feature_scales{1.0};         // one per feature
-  // Prior mean of the GP (mean as prior): "zero" (the paper) or "held-input",
+  // Prior mean of the GP (mean as prior): kZero (the paper) or kHeldInput,
   // mu = -b_hat u[k-1]: the label is d = jerk - f_hat - b_hat u, so with this prior
   // the GP learns only jerk - f_hat, the part of d that the input does not explain.
-  std::string prior_mean = "zero";
+  GpPriorMean prior_mean = GpPriorMean::kZero;
 };
 
 struct ControllerParams {
-  std::string compensator = "gp";  // "none" (plain SMC), "gp" (the paper), "oracle"
-  // Observed disturbance used as the GP label (Algorithm 1 line 16; the paper leaves it open):
-  // "estimate-difference": (x''_hat[k] - x''_hat[k-1]) / Tc - f_hat - b_hat u[k-1] (measured signals only);
-  // "jerk-differentiator": a third-order differentiator's jerk - f_hat - b_hat u[k-1];
-  // "oracle": the simulator's true jerk (for comparison only).
-  std::string label = "estimate-difference";
+  CompensatorKind compensator = CompensatorKind::kGp;  // the paper's
+  // Observed disturbance used as the GP label (Algorithm 1 line 16; the paper leaves it open).
+  LabelSource label = LabelSource::kEstimateDifference;
   SmcParams smc;
   // Nominal model (prior mean as model): f_hat = -a_hat^T x_hat (eqs. 2a-2c of the nominal
   // parameters) and b_hat = the mean of the nominal input gains at rest (eq. 3), replacing
@@ -95,25 +93,18 @@ class SmcController {
   const ControllerParams& params() const noexcept { return params_; }
   // The b_hat of eq. (12) in use: smc.b_hat, or the nominal model's.
   double b_hat() const noexcept { return b_hat_; }
-  // The GP of the "gp" compensator, or nullptr. The non-const one is for
+  // The GP of the kGp compensator, or nullptr. The non-const one is for
   // maintenance between ticks (check_consistency, refactor), not for training.
   const OnlineGp* gp() const noexcept;
   OnlineGp* gp() noexcept;
 
  private:
-  enum class Kind { kNone, kGp, kOracle };
-  enum class Label { kEstimateDifference, kJerkDifferentiator, kOracle };
-
   double observed_jerk(const TickInput& in) const noexcept;
   double f_hat(const std::array<double, 3>& x_hat) const noexcept;
 
   ControllerParams params_;
   Trajectory trajectory_;
   double tc_;
-  Kind kind_;
-  Label label_;
-  bool sampled_boundary_layer_;
-  bool held_input_prior_;
   double b_hat_;
   LinearCoefficients nominal_a_;  // zero unless nominal_model
   FeatureMap feature_map_;

@@ -5,21 +5,18 @@
 #include <array>
 #include <cstddef>
 #include <span>
-#include <string>
-#include <string_view>
 #include <vector>
 
+#include "ehagp/common/name_table.hpp"
 #include "ehagp/control/trajectory.hpp"
 
 namespace ehagp {
 
+// gp.features entries; the names are "s", "x", "xdot", "xddot", "u_prev", "xd", "xd_dot", "xd_ddot".
 enum class GpFeature { kS, kX, kXdot, kXddot, kUPrev, kXd, kXdDot, kXdDdot };
+std::span<const Named<GpFeature>> mode_names(GpFeature) noexcept;
 
 inline constexpr std::size_t kMaxGpFeatures = 8;
-
-// "s", "x", "xdot", "xddot", "u_prev", "xd", "xd_dot", "xd_ddot"; throws listing them.
-GpFeature parse_gp_feature(std::string_view name);
-std::string_view gp_feature_name(GpFeature f);
 
 // The signals of one tick from which a feature vector is made.
 struct FeatureSignals {
@@ -32,7 +29,8 @@ struct FeatureSignals {
 // Fixed-size feature vector; features[i] = scale_i * signal_i.
 class FeatureMap {
  public:
-  FeatureMap(const std::vector<std::string>& names, const std::vector<double>& scales);  // validates
+  // Throws FieldError for a count out of 1..kMaxGpFeatures, a repeated feature or a bad scale.
+  FeatureMap(const std::vector<GpFeature>& features, const std::vector<double>& scales);
   std::size_t dim() const noexcept { return count_; }
   // Fills out[0..dim) and returns the span over it; allocation-free.
   std::span<const double> operator()(const FeatureSignals& sig, std::array<double, kMaxGpFeatures>& out) const noexcept;

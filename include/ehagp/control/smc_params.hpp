@@ -1,7 +1,7 @@
 #pragma once
 // Gains of the sliding-mode law, eqs. (10) and (12), paper section 5 defaults.
 
-#include <string>
+#include "ehagp/control/controller_modes.hpp"
 
 namespace ehagp {
 
@@ -12,9 +12,9 @@ struct SmcParams {
   double b_hat = 1.0;        // b_hat of eq. (12), m/(s^3 V)
   double f_hat = 0.0;        // f_hat of eq. (12), m/s^3
   double kappa = 0.5;        // constant kappa of the plain SMC (no compensator), m/s^3
-  // "fixed": phi as given (the paper). "sampled": phi_k = max(phi, kappa_k Tc), which
+  // kFixed: phi as given (the paper). kSampled: phi_k = max(phi, kappa_k Tc), which
   // keeps the discrete boundary-layer gain kappa/phi <= 1/Tc (stable at the tick rate).
-  std::string boundary_layer = "fixed";
+  BoundaryLayer boundary_layer = BoundaryLayer::kFixed;
   double u_max_V = 0.0;      // saturation |u| <= u_max_V; 0 = off (the paper)
 
   void validate() const;

@@ -2,17 +2,23 @@
 // Reference trajectories with analytic derivatives up to the third, as the
 // control law (eq. 12) needs x_d''' and the sliding variable (eq. 10) x_d''.
 
-#include <string>
+#include <span>
+
+#include "ehagp/common/name_table.hpp"
 
 namespace ehagp {
 
+// trajectory.kind.
+enum class TrajectoryKind {
+  kCosine,        // "cosine": x_d = offset + A [1 - cos(2 pi t / T)]  (paper: A = 0.2 m, T = 30 s)
+  kSine,          // "sine":   x_d = offset + A sin(2 pi t / T)
+  kPointToPoint,  // "point-to-point": from start to end over move_time_s, beginning at start_time_s,
+                  // with the 7th-order polynomial whose velocity, acceleration and jerk vanish at both ends
+};
+std::span<const Named<TrajectoryKind>> mode_names(TrajectoryKind) noexcept;
+
 struct TrajectoryParams {
-  // "cosine": x_d = offset + A [1 - cos(2 pi t / T)]  (paper: A = 0.2 m, T = 30 s)
-  // "sine":   x_d = offset + A sin(2 pi t / T)
-  // "point-to-point": from start to end over move_time_s, beginning at start_time_s,
-  //                   with the 7th-order polynomial whose velocity, acceleration and
-  //                   jerk vanish at both ends.
-  std::string kind = "cosine";
+  TrajectoryKind kind = TrajectoryKind::kCosine;
   double amplitude_m = 0.2;
   double period_s = 30.0;
   double offset_m = 0.0;
@@ -33,16 +39,14 @@ struct ReferenceSample {
   double jerk = 0.0;          // x_d''', m/s^3
 };
 
-// Allocation-free; the kind string is resolved once at construction.
+// Allocation-free.
 class Trajectory {
  public:
   explicit Trajectory(const TrajectoryParams& params);  // validates
   ReferenceSample operator()(double t) const noexcept;
 
  private:
-  enum class Kind { kCosine, kSine, kPointToPoint };
   TrajectoryParams params_;
-  Kind kind_;
 };
 
 }  // namespace ehagp

@@ -13,21 +13,32 @@
 
 #include <cstdint>
 #include <memory>
-#include <string>
 #include <string_view>
+
+#include "ehagp/common/name_table.hpp"
 
 namespace ehagp {
 
 inline constexpr int kMaxDifferentiatorOrder = 5;
 
-enum class LevantDiscretization { kExplicitEuler, kProper, kImplicit };
+// differentiator.kind.
+enum class DifferentiatorKind {
+  kLevant,              // "levant": LevantDifferentiator
+  kBackwardDifference,  // "backward-difference": BackwardDifference
+  kHighGain,            // "high-gain": HighGainObserver
+};
+std::span<const Named<DifferentiatorKind>> mode_names(DifferentiatorKind) noexcept;
 
-// "euler", "proper", "implicit"; throws std::invalid_argument listing the allowed names.
-LevantDiscretization parse_levant_discretization(std::string_view name);
-std::string_view to_string(LevantDiscretization discretization) noexcept;
+// differentiator.discretization (levant only).
+enum class LevantDiscretization {
+  kExplicitEuler,  // "euler"
+  kProper,         // "proper": Livne-Levant
+  kImplicit,       // "implicit"
+};
+std::span<const Named<LevantDiscretization>> mode_names(LevantDiscretization) noexcept;
 
 struct DifferentiatorParams {
-  std::string kind = "levant";  // "levant", "backward-difference", "high-gain"
+  DifferentiatorKind kind = DifferentiatorKind::kLevant;
   int order = 2;                // n: estimates f, f', ..., f^(n); 1..kMaxDifferentiatorOrder
   // L (levant): bound on |f^(n+1)|, units of f per s^(n+1). The default is for
   // the actuator position (m) with n = 2: about 50 times the jerk bound
@@ -42,8 +53,7 @@ struct DifferentiatorParams {
   // exp(-bandwidth tau) in discrete time.
   double high_gain_bandwidth_rad_s = 50.0;
 
-  // Throws std::invalid_argument naming the field, its value and the allowed range.
-  // Throws std::invalid_argument naming section.field, the value and the allowed range.
+  // Throws FieldError naming section.field, the value and the allowed range.
   void validate(std::string_view section = "differentiator") const;
 };
 

@@ -8,7 +8,17 @@
 #include <span>
 #include <string_view>
 
+#include "ehagp/common/name_table.hpp"
+
 namespace ehagp {
+
+// gp.policy: the built-in policies below.
+enum class WindowPolicyKind {
+  kFifo,              // "fifo": FifoPolicy
+  kKeepFirst,         // "keep-first": KeepFirstPolicy
+  kLeastInformative,  // "least-informative": LeastInformativePolicy
+};
+std::span<const Named<WindowPolicyKind>> mode_names(WindowPolicyKind) noexcept;
 
 struct WindowView {
   std::size_t size = 0;  // pairs stored, oldest first
@@ -31,14 +41,14 @@ class WindowPolicy {
 // Sliding window: drops the oldest pair.
 class FifoPolicy final : public WindowPolicy {
  public:
-  std::string_view name() const noexcept override { return "fifo"; }
+  std::string_view name() const noexcept override { return mode_name(WindowPolicyKind::kFifo); }
   std::size_t select_eviction(const WindowView&) const noexcept override { return 0; }
 };
 
 // Keeps the first `capacity` pairs and rejects every later one.
 class KeepFirstPolicy final : public WindowPolicy {
  public:
-  std::string_view name() const noexcept override { return "keep-first"; }
+  std::string_view name() const noexcept override { return mode_name(WindowPolicyKind::kKeepFirst); }
   bool admits_when_full() const noexcept override { return false; }
   std::size_t select_eviction(const WindowView& window) const noexcept override;
 };
@@ -48,13 +58,12 @@ class KeepFirstPolicy final : public WindowPolicy {
 // 1 / [(K + sigma_eps^2 I)^-1]_ii (the new pair itself may be the one dropped).
 class LeastInformativePolicy final : public WindowPolicy {
  public:
-  std::string_view name() const noexcept override { return "least-informative"; }
+  std::string_view name() const noexcept override { return mode_name(WindowPolicyKind::kLeastInformative); }
   bool needs_inverse_diagonal() const noexcept override { return true; }
   std::size_t select_eviction(const WindowView& window) const noexcept override;
 };
 
-// "fifo", "keep-first" or "least-informative"; throws std::invalid_argument
-// listing the allowed names otherwise.
-std::unique_ptr<WindowPolicy> make_window_policy(std::string_view name);
+// The policy of that kind; allocates it, throws nothing else.
+std::unique_ptr<WindowPolicy> make_window_policy(WindowPolicyKind kind);
 
 }  // namespace ehagp

@@ -23,8 +23,11 @@ Scenario load_scenario_file(const std::string& path, const Scenario& base);
 // Applies "section.key=value" assignments (value in TOML syntax; a bare word is
 // a string) together, then validates once: related fields (gp.features and
 // gp.feature_scales) can change in one go. A key given twice keeps the last value.
-void apply_overrides(Scenario& scenario, const std::vector<std::string>& assignments);
-void apply_override(Scenario& scenario, const std::string& assignment);
+// Messages start with "SOURCE: " (no line: each value is one line of its own),
+// or with the field itself for an empty source.
+void apply_overrides(Scenario& scenario, const std::vector<std::string>& assignments,
+                     const std::string& source = "--set");
+void apply_override(Scenario& scenario, const std::string& assignment, const std::string& source = "--set");
 
 // The full scenario as TOML, one commented line per field; loads back to the same values.
 std::string dump_scenario_toml(const Scenario& scenario);

@@ -24,6 +24,7 @@
 #include <string_view>
 #include <vector>
 
+#include "ehagp/control/gp_features.hpp"
 #include "ehagp/gp/marginal_likelihood.hpp"
 
 namespace ehagp {
@@ -49,9 +50,8 @@ class LogTable {
   std::size_t rows_ = 0;
 };
 
-// The log column a GP feature is read from ("u_prev" -> "u"); throws
-// std::invalid_argument for an unknown feature (gp_features.hpp names).
-std::string log_column_of_feature(const std::string& feature);
+// The log column a GP feature is read from (u_prev -> "u").
+std::string log_column_of_feature(GpFeature feature);
 
 struct LoggedGpPairs {
   GpInputMatrix features;  // pairs x features, unscaled, in the order asked
@@ -62,11 +62,11 @@ struct LoggedGpPairs {
 };
 
 // The columns to request for these features: theirs, u, label, and d_true.
-std::vector<std::string> log_columns_for_pairs(const std::vector<std::string>& features);
+std::vector<std::string> log_columns_for_pairs(const std::vector<GpFeature>& features);
 
 // From a table read with log_columns_for_pairs(features); throws InputError
 // (naming source_name) if no pair is complete.
-LoggedGpPairs logged_gp_pairs(const LogTable& table, const std::vector<std::string>& features,
+LoggedGpPairs logged_gp_pairs(const LogTable& table, const std::vector<GpFeature>& features,
                               const std::string& source_name);
 
 }  // namespace ehagp

@@ -3,6 +3,7 @@
 // defaults are the paper's values. Built-in scenarios are compiled in and also
 // shipped as files in configs/ (`ehagp config --dump --scenario NAME`).
 
+#include <span>
 #include <string>
 #include <vector>
 
@@ -31,9 +32,11 @@ struct Scenario {
 Scenario builtin_scenario(const std::string& name);
 std::vector<std::string> builtin_scenario_names();
 
-// The controller names of the CLI: "smc" (none), "smc-gp" (gp), "smc-oracle" (oracle).
-std::vector<std::string> controller_names();
-// Sets scenario.controller.compensator (and the label rule the name implies); throws on an unknown name.
+// The controller names of the CLI, one name table for CompensatorKind:
+// "smc" (kNone), "smc-gp" (kGp), "smc-oracle" (kOracle).
+std::span<const Named<CompensatorKind>> controller_table() noexcept;
+std::vector<std::string> controller_names();  // the names of controller_table(), in order
+// Sets scenario.controller.compensator; throws FieldError (field "controller") on an unknown name.
 void select_controller(Scenario& scenario, const std::string& controller_name);
 std::string controller_name(const Scenario& scenario);
 

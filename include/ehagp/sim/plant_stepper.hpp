@@ -27,7 +27,7 @@ class PlantStepper {
   double h_;
   double held_u_ = 0.0;
   PlantDiagnostics* diag_ = nullptr;  // where the cvode right-hand side counts clamps
-  std::unique_ptr<CvodeIntegrator> cvode_;  // only for integrator = "cvode"
+  std::unique_ptr<CvodeIntegrator> cvode_;  // only for integrator = kCvode
 };
 
 }  // namespace ehagp

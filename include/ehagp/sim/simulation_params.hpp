@@ -2,9 +2,18 @@
 // Rates, duration, integrator and divergence bounds of the multi-rate loop.
 
 #include <cstddef>
-#include <string>
+#include <span>
+
+#include "ehagp/common/name_table.hpp"
 
 namespace ehagp {
+
+// simulation.integrator.
+enum class PlantIntegrator {
+  kRk4,    // "rk4": classical RK4 at the plant rate (the paper)
+  kCvode,  // "cvode": adaptive BDF/Adams reference (SUNDIALS CVODE)
+};
+std::span<const Named<PlantIntegrator>> mode_names(PlantIntegrator) noexcept;
 
 struct DivergenceBounds {
   double max_abs_position_m = 2.0;      // |x| beyond this stops the run
@@ -18,7 +27,7 @@ struct SimulationParams {
   double sim_rate_hz = 500.0;      // plant integration rate (paper: 500 Hz)
   double control_rate_hz = 100.0;  // controller rate (paper: 100 Hz); sim/control must be an integer
   double duration_s = 90.0;        // paper: t_sim = 90 s
-  std::string integrator = "rk4";  // "rk4" (the paper) or "cvode" (adaptive reference)
+  PlantIntegrator integrator = PlantIntegrator::kRk4;
   double cvode_rtol = 1e-10;       // relative tolerance of the cvode reference
   DivergenceBounds divergence;
 

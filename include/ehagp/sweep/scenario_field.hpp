@@ -22,8 +22,4 @@ std::optional<FieldInfo> find_scenario_field(const Scenario& scenario, const std
 // What to say when a key is not a field: the keys of its section, or the sections.
 std::string allowed_fields_hint(const std::string& key);
 
-// apply_override's message without its "--set: " / "--set:N: " prefix, for a
-// value that came from a sweep spec rather than the command line.
-std::string without_set_prefix(const std::string& message);
-
 }  // namespace ehagp

@@ -1,0 +1,41 @@
+#pragma once
+// The controller's modes, each an enum with one name table (common/name_table.hpp):
+// the names are the TOML values of the scenario fields beside each enum.
+
+#include <span>
+
+#include "ehagp/common/name_table.hpp"
+
+namespace ehagp {
+
+// controller.compensator: the d_hat of eq. (12).
+enum class CompensatorKind {
+  kNone,    // "none": plain SMC with the constant kappa
+  kGp,      // "gp": the online GP (the paper)
+  kOracle,  // "oracle": the simulator's true d (comparison only)
+};
+std::span<const Named<CompensatorKind>> mode_names(CompensatorKind) noexcept;
+
+// controller.label: the observed disturbance used as the GP label (Algorithm 1 line 16).
+enum class LabelSource {
+  kEstimateDifference,  // "estimate-difference": (x''_hat[k] - x''_hat[k-1]) / Tc - f_hat - b_hat u[k-1]
+  kJerkDifferentiator,  // "jerk-differentiator": a third-order differentiator's jerk - f_hat - b_hat u[k-1]
+  kOracle,              // "oracle": the simulator's true jerk (comparison only)
+};
+std::span<const Named<LabelSource>> mode_names(LabelSource) noexcept;
+
+// controller.boundary_layer: the phi of sat(s/phi) in eq. (12).
+enum class BoundaryLayer {
+  kFixed,    // "fixed": phi as given (the paper)
+  kSampled,  // "sampled": phi_k = max(phi, kappa_k Tc), so kappa/phi <= 1/Tc at the tick rate
+};
+std::span<const Named<BoundaryLayer>> mode_names(BoundaryLayer) noexcept;
+
+// gp.prior_mean: the GP's prior mean (eqs. 4, 5a).
+enum class GpPriorMean {
+  kZero,       // "zero": the paper
+  kHeldInput,  // "held-input": mu = -b_hat u[k-1], so the GP learns jerk - f_hat
+};
+std::span<const Named<GpPriorMean>> mode_names(GpPriorMean) noexcept;
+
+}  // namespace ehagp

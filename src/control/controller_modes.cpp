@@ -1,0 +1,37 @@
+#include "ehagp/control/controller_modes.hpp"
+
+#include <array>
+
+namespace ehagp {
+namespace {
+
+constexpr std::array<Named<CompensatorKind>, 3> kCompensatorNames{{
+    {"none", CompensatorKind::kNone},
+    {"gp", CompensatorKind::kGp},
+    {"oracle", CompensatorKind::kOracle},
+}};
+
+constexpr std::array<Named<LabelSource>, 3> kLabelNames{{
+    {"estimate-difference", LabelSource::kEstimateDifference},
+    {"jerk-differentiator", LabelSource::kJerkDifferentiator},
+    {"oracle", LabelSource::kOracle},
+}};
+
+constexpr std::array<Named<BoundaryLayer>, 2> kBoundaryLayerNames{{
+    {"fixed", BoundaryLayer::kFixed},
+    {"sampled", BoundaryLayer::kSampled},
+}};
+
+constexpr std::array<Named<GpPriorMean>, 2> kPriorMeanNames{{
+    {"zero", GpPriorMean::kZero},
+    {"held-input", GpPriorMean::kHeldInput},
+}};
+
+}  // namespace
+
+std::span<const Named<CompensatorKind>> mode_names(CompensatorKind) noexcept { return kCompensatorNames; }
+std::span<const Named<LabelSource>> mode_names(LabelSource) noexcept { return kLabelNames; }
+std::span<const Named<BoundaryLayer>> mode_names(BoundaryLayer) noexcept { return kBoundaryLayerNames; }
+std::span<const Named<GpPriorMean>> mode_names(GpPriorMean) noexcept { return kPriorMeanNames; }
+
+}  // namespace ehagp
