@@ -28,6 +28,7 @@ void SmcParams::validate() const {
   require_finite("controller.f_hat", f_hat);
   require_non_negative("controller.kappa", kappa);
   require_non_negative("controller.u_max_V", u_max_V);
+  require_positive("controller.sliding_bandwidth_rad_s", sliding_bandwidth_rad_s);
 }
 
 void ControllerParams::validate() const {
@@ -61,6 +62,7 @@ SmcController::SmcController(const ControllerParams& params, const TrajectoryPar
     : params_(params),
       trajectory_(trajectory),
       tc_(control_period_s),
+      layer_time_s_(1.0 / params.smc.sliding_bandwidth_rad_s),
       feature_map_(params.gp.features, params.gp.feature_scales) {
   params_.validate();
   require_positive("control period", tc_);
@@ -159,7 +161,11 @@ ControlOutput SmcController::step(const TickInput& in) noexcept {
     const double delta = std::abs(out.d_hat) + 2.0 * out.sigma_d;  // line 11 (Consideration 2)
     out.kappa = p.eta + std::abs(out.d_hat) + delta;                 // line 12
   }
-  out.phi = p.boundary_layer == BoundaryLayer::kSampled ? std::max(p.phi, out.kappa * tc_) : p.phi;
+  switch (p.boundary_layer) {
+    case BoundaryLayer::kFixed: out.phi = p.phi; break;
+    case BoundaryLayer::kSampled: out.phi = std::max(p.phi, out.kappa * tc_); break;
+    case BoundaryLayer::kBandwidth: out.phi = std::max(p.phi, out.kappa * layer_time_s_); break;
+  }
 
   // Line 13, eq. (12).
   double u = (-fh - out.d_hat + out.ref.jerk - 2.0 * p.lambda * e_ddot - p.lambda * p.lambda * e_dot -

@@ -17,9 +17,10 @@ constexpr std::array<Named<LabelSource>, 3> kLabelNames{{
     {"oracle", LabelSource::kOracle},
 }};
 
-constexpr std::array<Named<BoundaryLayer>, 2> kBoundaryLayerNames{{
+constexpr std::array<Named<BoundaryLayer>, 3> kBoundaryLayerNames{{
     {"fixed", BoundaryLayer::kFixed},
     {"sampled", BoundaryLayer::kSampled},
+    {"bandwidth", BoundaryLayer::kBandwidth},
 }};
 
 constexpr std::array<Named<GpPriorMean>, 2> kPriorMeanNames{{

@@ -6,6 +6,7 @@
 
 #include "ehagp/common/field_error.hpp"
 #include "ehagp/common/number_format.hpp"
+#include "ehagp/scenario/rate_design.hpp"
 
 namespace ehagp {
 namespace {
@@ -64,6 +65,41 @@ Scenario mismatch_scenario() {
   return s;
 }
 
+// cobem2019-tuned at another rate and sensor, with the rate-aware design (docs/rates.md).
+struct RateScenario {
+  const char* name;
+  double control_rate_hz;
+  bool noisy;
+};
+
+constexpr RateScenario kRateScenarios[] = {
+    {"cobem2019-100hz", 100.0, false}, {"cobem2019-100hz-noisy", 100.0, true},
+    {"cobem2019-500hz", 500.0, false}, {"cobem2019-500hz-noisy", 500.0, true},
+    {"cobem2019-1khz", 1000.0, false}, {"cobem2019-1khz-noisy", 1000.0, true},
+};
+
+// The realistic position transducer of issue 13: 2 um resolution, 1 um Gaussian noise.
+SensorParams realistic_sensor() {
+  SensorParams s;
+  s.quantization_m = 2e-6;
+  s.noise_std_m = 1e-6;
+  return s;
+}
+
+Scenario rate_scenario(const RateScenario& r) {
+  Scenario s = rate_aware_scenario(tuned_scenario(), r.name, r.control_rate_hz,
+                                   r.noisy ? realistic_sensor() : SensorParams{});
+  std::ostringstream os;
+  os << "cobem2019-tuned at " << r.control_rate_hz << " Hz (plant at " << s.simulation.sim_rate_hz << " Hz)"
+     << (r.noisy ? " with 2 um quantization and 1 um noise" : ", ideal sensor")
+     << "; the rate-aware design (docs/rates.md): held-input GP prior, high-gain observer at omega_h/6 "
+        "lowered until sensor noise adds at most 1 V/s of total variation to u ("
+     << s.controller.differentiator.high_gain_bandwidth_rad_s
+     << " rad/s), sliding bandwidth 4 omega_h omega_o Tc (" << s.controller.smc.sliding_bandwidth_rad_s << " rad/s).";
+  s.description = os.str();
+  return s;
+}
+
 }  // namespace
 
 void Scenario::validate() const {
@@ -84,7 +120,9 @@ void Scenario::validate() const {
 }
 
 std::vector<std::string> builtin_scenario_names() {
-  return {"cobem2019", "cobem2019-tuned", "cobem2019-noise", "cobem2019-mismatch"};
+  std::vector<std::string> names{"cobem2019", "cobem2019-tuned", "cobem2019-noise", "cobem2019-mismatch"};
+  for (const RateScenario& r : kRateScenarios) names.emplace_back(r.name);
+  return names;
 }
 
 Scenario builtin_scenario(const std::string& name) {
@@ -92,6 +130,9 @@ Scenario builtin_scenario(const std::string& name) {
   if (name == "cobem2019-tuned") return tuned_scenario();
   if (name == "cobem2019-noise") return noise_scenario();
   if (name == "cobem2019-mismatch") return mismatch_scenario();
+  for (const RateScenario& r : kRateScenarios) {
+    if (name == r.name) return rate_scenario(r);
+  }
   std::string list;
   for (const auto& n : builtin_scenario_names()) list += (list.empty() ? "" : ", ") + n;
   throw std::invalid_argument("scenario \"" + name + "\" is not built in: allowed are " + list);

@@ -16,3 +16,7 @@ target_link_libraries(soak_test PRIVATE ehagp)
 
 ehagp_add_test(reproduction_test reproduction_test.cpp)
 target_link_libraries(reproduction_test PRIVATE ehagp)
+
+# Issue 13: the rate-aware scenarios track at 100 Hz, 500 Hz and 1 kHz (docs/rates.md).
+ehagp_add_test(rate_scenarios_test rate_scenarios_test.cpp)
+target_link_libraries(rate_scenarios_test PRIVATE ehagp)

@@ -105,6 +105,7 @@ class SmcController {
   ControllerParams params_;
   Trajectory trajectory_;
   double tc_;
+  double layer_time_s_;  // 1 / sliding_bandwidth_rad_s: phi_k = max(phi, kappa_k * this) under kBandwidth
   double b_hat_;
   LinearCoefficients nominal_a_;  // zero unless nominal_model
   FeatureMap feature_map_;

@@ -28,6 +28,8 @@ std::span<const Named<LabelSource>> mode_names(LabelSource) noexcept;
 enum class BoundaryLayer {
   kFixed,    // "fixed": phi as given (the paper)
   kSampled,  // "sampled": phi_k = max(phi, kappa_k Tc), so kappa/phi <= 1/Tc at the tick rate
+  // "bandwidth": phi_k = max(phi, kappa_k / omega_s), so kappa/phi <= omega_s at any rate (docs/rates.md)
+  kBandwidth,
 };
 std::span<const Named<BoundaryLayer>> mode_names(BoundaryLayer) noexcept;
 

@@ -14,7 +14,10 @@ struct SmcParams {
   double kappa = 0.5;        // constant kappa of the plain SMC (no compensator), m/s^3
   // kFixed: phi as given (the paper). kSampled: phi_k = max(phi, kappa_k Tc), which
   // keeps the discrete boundary-layer gain kappa/phi <= 1/Tc (stable at the tick rate).
+  // kBandwidth: phi_k = max(phi, kappa_k / sliding_bandwidth_rad_s), which keeps the
+  // sliding pole kappa/phi at or below a chosen bandwidth at any rate (docs/rates.md).
   BoundaryLayer boundary_layer = BoundaryLayer::kFixed;
+  double sliding_bandwidth_rad_s = 100.0;  // omega_s of kBandwidth, rad/s, > 0
   double u_max_V = 0.0;      // saturation |u| <= u_max_V; 0 = off (the paper)
 
   void validate() const;

@@ -72,7 +72,10 @@ void visit_scenario_fields(Scenario& s, Visitor&& v) {
   v("controller", "b_hat", smc.b_hat, "b_hat of eq. (12), m/(s^3 V), finite and non-zero");
   v("controller", "f_hat", smc.f_hat, "f_hat of eq. (12), m/s^3");
   v("controller", "kappa", smc.kappa, "constant kappa of plain SMC (compensator = none), m/s^3, >= 0");
-  v("controller", "boundary_layer", smc.boundary_layer, "fixed (the paper) | sampled: phi_k = max(phi, kappa_k Tc)");
+  v("controller", "boundary_layer", smc.boundary_layer,
+    "fixed (the paper) | sampled: phi_k = max(phi, kappa_k Tc) | bandwidth: phi_k = max(phi, kappa_k / sliding_bandwidth_rad_s)");
+  v("controller", "sliding_bandwidth_rad_s", smc.sliding_bandwidth_rad_s,
+    "omega_s of the bandwidth boundary layer (largest kappa/phi), rad/s, > 0");
   v("controller", "u_max_V", smc.u_max_V, "saturation of u, V, >= 0 (0 = off)");
   v("controller", "nominal_model", c.nominal_model,
     "true: f_hat = -a^T x_hat and b_hat from [nominal] (replace f_hat, b_hat); the GP learns the residual");

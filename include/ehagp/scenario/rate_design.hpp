@@ -1,0 +1,69 @@
+#pragma once
+// The rate-aware design (docs/rates.md): the controller of cobem2019-tuned at
+// any control rate and for a given position sensor, with the differentiator and
+// the boundary layer chosen by rules that follow from the nominal plant, the
+// rate and the sensor, not from a search. The paper's Algorithm 1 is kept (same
+// label, GP on s, kappa rule); what changes:
+//   - x', x'' from a linear high-gain observer (a predictable gain and phase,
+//     unlike Levant's differentiator whose effective gain depends on the error
+//     per tick), bandwidth omega_o = omega_h / 6: half the measured stability
+//     limit omega_h / 3.3 of the GP loop around the hydraulic mode;
+//   - omega_o lowered, when the sensor is noisy, until the total variation that
+//     the sensor noise adds to u stays within kNoiseTvBudgetVPerS;
+//   - the GP's prior mean is the held input (gp.prior_mean = held-input), so the
+//     GP learns only jerk - f_hat and d_hat = GP - b_hat u[k-1] (an incremental law);
+//   - the boundary layer keeps the sliding pole kappa/phi at
+//     omega_s = kSlidingGainFactor omega_h omega_o Tc ("bandwidth" rule): the
+//     incremental law is stable up to about twice that (measured at 500 Hz and
+//     1 kHz, docs/rates.md); the rule ignores 1/Tc (at 100 Hz omega_s is 10/Tc).
+
+#include <string>
+
+#include "ehagp/plant/eha_params.hpp"
+#include "ehagp/scenario/scenario.hpp"
+#include "ehagp/sim/sensor.hpp"
+
+namespace ehagp {
+
+// Observer bandwidth as a fraction of the hydraulic natural frequency omega_h.
+inline constexpr double kObserverFractionOfHydraulicMode = 1.0 / 6.0;
+// Total variation of u per second of run that sensor noise may add, V/s.
+inline constexpr double kNoiseTvBudgetVPerS = 1.0;
+// omega_s = kSlidingGainFactor omega_h omega_o Tc: about half the measured stability
+// limit (9..10 omega_h omega_o Tc at 500 Hz and 1 kHz, docs/rates.md).
+inline constexpr double kSlidingGainFactor = 4.0;
+// Plant integration rate / control rate of the rate-aware scenarios.
+inline constexpr double kSimRatePerControlRate = 5.0;
+
+struct RateDesign {
+  double control_rate_hz = 0.0;
+  double sim_rate_hz = 0.0;
+  double omega_h_rad_s = 0.0;              // sqrt(a1) of the nominal plant
+  double sensor_std_m = 0.0;               // sqrt(q^2/12 + sigma^2)
+  double observer_bandwidth_rad_s = 0.0;   // the chosen omega_o
+  double noise_tv_V_per_s = 0.0;           // predicted noise-added total variation of u at omega_o
+  double sliding_bandwidth_rad_s = 0.0;    // omega_s of the "bandwidth" boundary layer
+};
+
+// Predicted total variation per second that white position noise of std sensor_std_m
+// adds to u (eq. 12) with an order-2 high-gain observer of bandwidth_rad_s at
+// period_s, lambda of eq. (10), input gain b_hat, and the sampled boundary layer at
+// its limit kappa/phi = 1/Tc: u_noise = -[(2 lambda + 1/Tc) dx'' + (lambda^2 + 2 lambda/Tc) dx'
+// + (lambda^2/Tc) dx] / b_hat, its tick increments Gaussian, so E|du| = sqrt(2/pi) std(du)
+// with std(du) from the observer's impulse response (exact for the discrete observer).
+// Throws std::invalid_argument for a non-positive bandwidth, period or lambda, or b_hat = 0.
+// Allocates one observer.
+double predicted_noise_tv_V_per_s(double bandwidth_rad_s, double period_s, double lambda, double b_hat,
+                                  double sensor_std_m);
+
+// The rules above for `controller` (its nominal plant gives omega_h; its lambda and
+// b_hat the noise gain) at control_rate_hz, reading `sensor`. Throws std::invalid_argument
+// for a non-positive rate.
+RateDesign design_for_rate(const ControllerParams& controller, double control_rate_hz, const SensorParams& sensor);
+
+// `base` with the rate, the sensor, the differentiator, the held-input prior and the
+// boundary layer of design_for_rate, named `name`. Everything else is kept.
+Scenario rate_aware_scenario(const Scenario& base, const std::string& name, double control_rate_hz,
+                             const SensorParams& sensor);
+
+}  // namespace ehagp
