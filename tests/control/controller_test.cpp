@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <limits>
 #include <numbers>
+#include <stdexcept>
 #include <vector>
 
 #include "ehagp/control/controller.hpp"
@@ -127,6 +128,25 @@ TEST(SmcController, SampledBoundaryLayerKeepsPhiWhenLarger) {
   SmcController c(p, TrajectoryParams{}, kTc);  // kappa Tc = 0.065 < 0.8
   const ControlOutput out = c.step({3.0, 0.041});
   EXPECT_EQ(out.phi, 0.8);
+}
+
+// The bandwidth rule, phi_k = max(phi, kappa_k / omega_s): the sliding pole kappa/phi
+// is capped at omega_s whatever the period (kappa = 6.5 on the first GP tick).
+TEST(SmcController, BandwidthBoundaryLayerCapsTheSlidingPoleAtOmegaS) {
+  ControllerParams p = base_params("gp");
+  p.smc.boundary_layer = "bandwidth";
+  p.smc.sliding_bandwidth_rad_s = 2.0;  // kappa / omega_s = 3.25 > phi = 0.8
+  SmcController c(p, TrajectoryParams{}, kTc);
+  const double t = 3.0, y = 0.041;
+  const ControlOutput out = c.step({t, y});
+  EXPECT_NEAR(out.kappa, 6.5, 1e-12);
+  EXPECT_NEAR(out.phi, 3.25, 1e-12);
+  expect_close(eq12_by_hand(p, t, y, 0.0, 6.5, 3.25).u, out.u, "u");
+  p.smc.sliding_bandwidth_rad_s = 100.0;  // kappa / omega_s = 0.065 < phi: phi is kept
+  SmcController wide(p, TrajectoryParams{}, kTc);
+  EXPECT_EQ(wide.step({t, y}).phi, 0.8);
+  p.smc.sliding_bandwidth_rad_s = 0.0;
+  EXPECT_THROW(p.validate(), std::invalid_argument);
 }
 
 TEST(SmcController, OracleFirstTick) {
