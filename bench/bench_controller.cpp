@@ -11,6 +11,7 @@
 #include "ehagp/scenario/run_scenario.hpp"
 #include "ehagp/plant/eha_plant.hpp"
 #include "ehagp/sim/run_record.hpp"
+#include "ehagp/sim/simulated_controller.hpp"
 
 namespace {
 
@@ -32,14 +33,15 @@ void BM_ControllerTick(benchmark::State& state, const char* controller) {
   ns.reserve(record.ticks.size());
   for (auto _ : state) {
     state.PauseTiming();
-    ehagp::SmcController c(s.controller, s.trajectory, s.simulation.control_period_s());
+    ehagp::SimulatedController c(s.controller, s.trajectory, s.simulation.control_period_s());
     ns.clear();
     state.ResumeTiming();
     double u_prev = 0.0;
     for (const ehagp::TickRecord& r : record.ticks) {
-      const ehagp::TickInput in{r.t, r.x[0], plant.jerk(r.x, u_prev)};
+      const ehagp::TickInput in{r.t, r.x[0]};
+      const double oracle_jerk = plant.jerk(r.x, u_prev);
       const auto t0 = std::chrono::steady_clock::now();
-      const ehagp::ControlOutput out = c.step(in);
+      const ehagp::ControlOutput out = c.step(in, oracle_jerk);
       const auto t1 = std::chrono::steady_clock::now();
       benchmark::DoNotOptimize(out);
       u_prev = out.u;

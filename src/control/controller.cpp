@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include "ehagp/common/field_error.hpp"
@@ -16,7 +17,18 @@ double sat(double v) noexcept { return std::clamp(v, -1.0, 1.0); }
 }  // namespace
 
 ControllerParams::ControllerParams() {
+  differentiator.lipschitz = 1.0;  // cobem2019(-tuned): about the 99th percentile of |jerk| in closed loop
   jerk_differentiator.order = 3;
+}
+
+ControllerParams ControllerParams::paper() {
+  ControllerParams p;
+  p.smc.b_hat = 1.0;
+  p.smc.kappa = 0.5;
+  p.smc.boundary_layer = BoundaryLayer::kFixed;
+  p.gp.window = 100;
+  p.differentiator.lipschitz = 0.1;
+  return p;
 }
 
 void SmcParams::validate() const {
@@ -59,6 +71,18 @@ void ControllerParams::validate() const {
 
 SmcController::SmcController(const ControllerParams& params, const TrajectoryParams& trajectory,
                              double control_period_s)
+    : SmcController(params, trajectory, control_period_s, AllowOracle{}) {
+  const bool oracle_compensator = params_.compensator == CompensatorKind::kOracle;
+  if (oracle_compensator || (params_.compensator == CompensatorKind::kGp && params_.label == LabelSource::kOracle)) {
+    const std::string field = oracle_compensator ? "controller.compensator" : "controller.label";
+    throw FieldError(field, "oracle", "not oracle on a rig",
+                     field + " = \"oracle\" is not allowed here: it needs the simulator's true jerk, which a rig does "
+                             "not have (use ehagp::SimulatedController from ehagp/sim/simulated_controller.hpp)");
+  }
+}
+
+SmcController::SmcController(const ControllerParams& params, const TrajectoryParams& trajectory,
+                             double control_period_s, AllowOracle)
     : params_(params),
       trajectory_(trajectory),
       tc_(control_period_s),
@@ -66,6 +90,7 @@ SmcController::SmcController(const ControllerParams& params, const TrajectoryPar
       feature_map_(params.gp.features, params.gp.feature_scales) {
   params_.validate();
   require_positive("control period", tc_);
+  external_reference_ = trajectory.kind == TrajectoryKind::kExternal;
   b_hat_ = params_.smc.b_hat;
   if (params_.nominal_model) {
     const DerivedQuantities q = derived_quantities(params_.nominal);
@@ -84,31 +109,86 @@ SmcController::SmcController(const ControllerParams& params, const TrajectoryPar
   }
 }
 
+GpCompensator* SmcController::gp_compensator() noexcept {
+  return params_.compensator == CompensatorKind::kGp ? static_cast<GpCompensator*>(compensator_.get()) : nullptr;
+}
+
 const OnlineGp* SmcController::gp() const noexcept {
   if (params_.compensator != CompensatorKind::kGp) return nullptr;
   return &static_cast<const GpCompensator&>(*compensator_).gp();
 }
 
-OnlineGp* SmcController::gp() noexcept {
-  if (params_.compensator != CompensatorKind::kGp) return nullptr;
-  return &static_cast<GpCompensator&>(*compensator_).gp();
-}
-
 void SmcController::reset() noexcept {
   differentiator_->reset();
   if (jerk_differentiator_) jerk_differentiator_->reset();
-  if (OnlineGp* model = gp()) model->clear();
+  if (GpCompensator* c = gp_compensator()) c->gp().clear();
   has_previous_ = false;
-  u_prev_ = f_hat_prev_ = xddot_prev_ = 0.0;
+  t_prev_ = u_prev_ = f_hat_prev_ = xddot_prev_ = 0.0;
+  ref_prev_ = ReferenceSample{};
 }
 
-double SmcController::observed_jerk(const TickInput& in) const noexcept {
+GpWindow SmcController::gp_window() const {
+  GpWindow w;
+  const OnlineGp* model = gp();
+  if (model == nullptr) return w;
+  w.input_dim = model->input_dim();
+  for (std::size_t i = 0; i < model->size(); ++i) {
+    const std::span<const double> x = model->input(i);
+    w.inputs.insert(w.inputs.end(), x.begin(), x.end());
+    w.targets.push_back(model->target(i));
+  }
+  return w;
+}
+
+void SmcController::warm_start(const GpWindow& window) {
+  reset();
+  GpCompensator* c = gp_compensator();
+  if (c == nullptr) {
+    throw std::invalid_argument("warm start: controller.compensator = \"" +
+                                std::string(mode_name(params_.compensator)) + "\" has no GP window; it must be \"gp\"");
+  }
+  if (window.input_dim != feature_map_.dim() || window.inputs.size() != window.size() * window.input_dim) {
+    throw std::invalid_argument("warm start: the window has input_dim " + std::to_string(window.input_dim) +
+                                " but gp.features has " + std::to_string(feature_map_.dim()) + " feature(s)");
+  }
+  if (window.size() > params_.gp.window) {
+    throw std::invalid_argument("warm start: the window holds " + std::to_string(window.size()) +
+                                " pairs, more than gp.window = " + std::to_string(params_.gp.window));
+  }
+  for (std::size_t i = 0; i < window.size(); ++i) c->gp().add(window.input(i), window.targets[i]);
+}
+
+double SmcController::gp_consistency_error() const {
+  const OnlineGp* model = gp();
+  return model == nullptr ? 0.0 : model->consistency_error();
+}
+
+double SmcController::observed_jerk(double oracle_jerk, double dt) const noexcept {
   switch (params_.label) {
-    case LabelSource::kEstimateDifference: return (differentiator_->estimate(2) - xddot_prev_) / tc_;
+    case LabelSource::kEstimateDifference: return (differentiator_->estimate(2) - xddot_prev_) / dt;
     case LabelSource::kJerkDifferentiator: return jerk_differentiator_->estimate(3);
-    case LabelSource::kOracle: return in.oracle_jerk;
+    case LabelSource::kOracle: return oracle_jerk;
   }
   return 0.0;
+}
+
+SmcController::TickTime SmcController::tick_time(double t, std::uint32_t& flags) const noexcept {
+  if (!std::isfinite(t)) {  // taken as on time
+    flags |= kFlagJitter;
+    return {has_previous_ ? t_prev_ + tc_ : 0.0, tc_};
+  }
+  if (!has_previous_) return {t, tc_};
+  const double dt = t - t_prev_;
+  if (std::abs(dt - tc_) <= kJitterTolerance * tc_) return {t, tc_};
+  flags |= kFlagJitter;
+  return {t, dt > 0.0 ? dt : tc_};
+}
+
+ReferenceSample SmcController::reference(const TickInput& in, double t, std::uint32_t& flags) const noexcept {
+  if (in.reference) return *in.reference;
+  if (!external_reference_) return trajectory_(t);
+  flags |= kFlagNoReference;
+  return ref_prev_;
 }
 
 double SmcController::f_hat(const std::array<double, 3>& x_hat) const noexcept {
@@ -117,16 +197,24 @@ double SmcController::f_hat(const std::array<double, 3>& x_hat) const noexcept {
 }
 
 ControlOutput SmcController::step(const TickInput& in) noexcept {
+  return step_with_oracle(in, std::numeric_limits<double>::quiet_NaN());
+}
+
+ControlOutput SmcController::step_with_oracle(const TickInput& in, double oracle_jerk) noexcept {
   ControlOutput out;
   const SmcParams& p = params_.smc;
   const CompensatorKind kind = params_.compensator;
   const bool held_input_prior = params_.gp.prior_mean == GpPriorMean::kHeldInput;
 
+  const TickTime time = tick_time(in.t, out.flags);
+  const double dt = time.dt;
+  out.dt = dt;
+
   // Algorithm 1 lines 6-8: reference, tracking errors from the estimates, s (eq. 10).
-  differentiator_->update(in.y, tc_);
-  if (jerk_differentiator_) jerk_differentiator_->update(in.y, tc_);
+  differentiator_->update(in.y, dt);
+  if (jerk_differentiator_) jerk_differentiator_->update(in.y, dt);
   for (int i = 0; i < 3; ++i) out.x_hat[i] = differentiator_->estimate(i);
-  out.ref = trajectory_(in.t);
+  out.ref = reference(in, time.t, out.flags);
   const double e = out.x_hat[0] - out.ref.position;
   const double e_dot = out.x_hat[1] - out.ref.velocity;
   const double e_ddot = out.x_hat[2] - out.ref.acceleration;
@@ -136,7 +224,7 @@ ControlOutput SmcController::step(const TickInput& in) noexcept {
 
   // Line 16 of the previous tick: add the pair completed by this sample.
   if (has_previous_) {
-    out.label = observed_jerk(in) - f_hat_prev_ - b_hat_ * u_prev_;  // d = x''' - f_hat - b_hat u, eq. (11)
+    out.label = observed_jerk(oracle_jerk, dt) - f_hat_prev_ - b_hat_ * u_prev_;  // d = x''' - f_hat - b_hat u, eq. (11)
     if (kind == CompensatorKind::kGp && std::isfinite(out.label) &&
         // With the held-input prior the GP's target is label - mu = label + b_hat u[k-1].
         compensator_->learn({features_prev_.data(), feature_map_.dim()},
@@ -148,7 +236,7 @@ ControlOutput SmcController::step(const TickInput& in) noexcept {
   // Lines 9-12: d_hat, sigma_d, delta, kappa.
   FeatureSignals sig{out.s, out.x_hat, u_prev_, out.ref};
   const std::span<const double> features = feature_map_(sig, features_now_);
-  const double oracle_d = in.oracle_jerk - fh - b_hat_ * u_prev_;
+  const double oracle_d = oracle_jerk - fh - b_hat_ * u_prev_;
   if (kind == CompensatorKind::kOracle && !std::isfinite(oracle_d)) out.flags |= kFlagNoOracle;
   const DisturbanceEstimate est = compensator_->estimate(features, oracle_d);
   out.d_hat = std::isfinite(est.mean) ? est.mean : 0.0;
@@ -178,6 +266,8 @@ ControlOutput SmcController::step(const TickInput& in) noexcept {
   out.u = u;
 
   has_previous_ = true;
+  t_prev_ = time.t;
+  ref_prev_ = out.ref;
   u_prev_ = u;
   f_hat_prev_ = fh;
   xddot_prev_ = out.x_hat[2];

@@ -10,10 +10,11 @@
 namespace ehagp {
 namespace {
 
-constexpr std::array<Named<TrajectoryKind>, 3> kKindNames{{
+constexpr std::array<Named<TrajectoryKind>, 4> kKindNames{{
     {"cosine", TrajectoryKind::kCosine},
     {"sine", TrajectoryKind::kSine},
     {"point-to-point", TrajectoryKind::kPointToPoint},
+    {"external", TrajectoryKind::kExternal},
 }};
 
 }  // namespace
@@ -35,6 +36,7 @@ double TrajectoryParams::max_abs_position_m() const {
     case TrajectoryKind::kCosine: return std::max(std::abs(offset_m), std::abs(offset_m + 2.0 * amplitude_m));
     case TrajectoryKind::kSine: return std::abs(offset_m) + std::abs(amplitude_m);
     case TrajectoryKind::kPointToPoint: break;
+    case TrajectoryKind::kExternal: return 0.0;
   }
   return std::max(std::abs(start_m), std::abs(end_m));
 }
@@ -46,6 +48,7 @@ ReferenceSample Trajectory::operator()(double t) const noexcept {
   const double a = params_.amplitude_m;
   const double w = 2.0 * std::numbers::pi / params_.period_s;
   switch (params_.kind) {
+    case TrajectoryKind::kExternal: break;  // zero: the reference comes with each sample (TickInput::reference)
     case TrajectoryKind::kCosine: {  // paper: x_d = 0.2 [1 - cos(pi t / 15)]
       const double c = std::cos(w * t);
       const double s = std::sin(w * t);

@@ -213,7 +213,20 @@ void OnlineGp::evict(std::size_t index) noexcept {
 
 double OnlineGp::consistency_drift() noexcept {
   complete_eviction();
-  SlidingCholesky& fresh = *check_factor_;
+  return drift_between(factor_, *check_factor_);
+}
+
+double OnlineGp::consistency_error() const {
+  SlidingCholesky current = factor_;
+  if (pending_eviction_) {
+    std::vector<double> solved = solved_;
+    current.remove(*pending_eviction_, solved);
+  }
+  SlidingCholesky fresh(capacity_ + 1);
+  return drift_between(current, fresh);
+}
+
+double OnlineGp::drift_between(const SlidingCholesky& current, SlidingCholesky& fresh) const noexcept {
   const std::size_t n = size();
   const std::size_t d = input_dim();
   fresh.resize(n);
@@ -227,7 +240,7 @@ double OnlineGp::consistency_drift() noexcept {
   double max_entry = 0.0;
   for (std::size_t j = 0; j < n; ++j) {
     for (std::size_t i = j; i < n; ++i) {
-      max_diff = std::max(max_diff, std::abs(factor_(i, j) - fresh(i, j)));
+      max_diff = std::max(max_diff, std::abs(current(i, j) - fresh(i, j)));
       max_entry = std::max(max_entry, std::abs(fresh(i, j)));
     }
   }

@@ -14,7 +14,7 @@ struct Outcome {
 // Runs the scenario with each row going to the metrics and then to `rows`.
 Outcome run_into(const Scenario& scenario, TickSink* rows, const std::atomic<bool>* stop) {
   const EhaPlant plant(scenario.plant);
-  SmcController controller(scenario.controller, scenario.trajectory, scenario.simulation.control_period_s());
+  SimulatedController controller(scenario.controller, scenario.trajectory, scenario.simulation.control_period_s());
   MetricsAccumulator sums;
   Outcome out;
   if (rows != nullptr) {

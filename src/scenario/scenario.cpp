@@ -20,6 +20,7 @@ constexpr std::array<Named<CompensatorKind>, 3> kControllerNames{{
 
 Scenario paper_scenario() {
   Scenario s;  // every default is the paper's printed value
+  s.controller = ControllerParams::paper();  // (already Scenario's default; ControllerParams{} is tuned)
   s.name = "cobem2019";
   s.description =
       "Baumann, Lima, Bessa (COBEM 2019) exactly as printed: b_hat = 1, f_hat = 0, lambda = 25, phi = 0.8, "

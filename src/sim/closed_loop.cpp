@@ -36,7 +36,7 @@ std::string divergence_reason(const State& x, double u, const DivergenceBounds& 
 }  // namespace
 
 RunStatus run_closed_loop(const EhaPlant& plant, const SimulationParams& sim, const SensorParams& sensor_params,
-                          SmcController& controller, TickSink& sink, const std::atomic<bool>* stop) {
+                          SimulatedController& controller, TickSink& sink, const std::atomic<bool>* stop) {
   const auto wall_start = std::chrono::steady_clock::now();
   sim.validate();
   const double tc = sim.control_period_s();
@@ -60,8 +60,7 @@ RunStatus run_closed_loop(const EhaPlant& plant, const SimulationParams& sim, co
     row.t = t;
     row.x = x;
     // 1-5: sample, controller tick (differentiator, s, GP, control law).
-    TickInput in{t, sensor.measure(x[0]), plant.jerk(x, u_held)};
-    row.control = controller.step(in);
+    row.control = controller.step({t, sensor.measure(x[0])}, plant.jerk(x, u_held));
     const double u = row.control.u;
     row.d_true = plant.disturbance(x, u, row.control.f_hat, b_hat);  // eq. (11) at the applied u
     row.flags = row.control.flags;
@@ -97,7 +96,7 @@ RunStatus run_closed_loop(const EhaPlant& plant, const SimulationParams& sim, co
 }
 
 RunRecord run_closed_loop(const EhaPlant& plant, const SimulationParams& sim, const SensorParams& sensor,
-                          SmcController& controller, const std::atomic<bool>* stop) {
+                          SimulatedController& controller, const std::atomic<bool>* stop) {
   sim.validate();
   RunRecord rec;
   TickRecorder recorder(rec.ticks, sim.tick_count());

@@ -12,6 +12,7 @@
 #include <string>
 
 #include "ehagp/control/controller.hpp"
+#include "ehagp/sim/simulated_controller.hpp"
 #include "support/counting_new.hpp"
 
 namespace ehagp {
@@ -31,7 +32,7 @@ class ControllerAllocation : public ::testing::TestWithParam<Case> {};
 
 TEST_P(ControllerAllocation, StepAllocatesNothing) {
   const Case& c = GetParam();
-  ControllerParams p;
+  ControllerParams p = ControllerParams::paper();
   p.compensator = parse_mode<CompensatorKind>("controller.compensator", c.compensator);
   p.label = parse_mode<LabelSource>("controller.label", c.label);
   p.smc.b_hat = 380.0;
@@ -42,7 +43,7 @@ TEST_P(ControllerAllocation, StepAllocatesNothing) {
   p.gp.features.clear();
   for (const std::string& f : c.features) p.gp.features.push_back(parse_mode<GpFeature>("gp.features", f));
   p.gp.feature_scales.assign(c.features.size(), 1.0);
-  SmcController ctrl(p, TrajectoryParams{}, 0.01);
+  SimulatedController ctrl(p, TrajectoryParams{}, 0.01);
 
   double checksum = 0.0;
   long allocations = 0;
@@ -51,7 +52,7 @@ TEST_P(ControllerAllocation, StepAllocatesNothing) {
     for (int k = 0; k < 1000; ++k) {
       const double t = 0.01 * k;
       const double y = 0.2 * (1 - std::cos(std::numbers::pi * t / 15.0)) + 1e-3 * std::sin(5.0 * t);
-      const ControlOutput out = ctrl.step({t, y, std::sin(t)});
+      const ControlOutput out = ctrl.step({t, y}, std::sin(t));
       checksum += out.u;
     }
     allocations = counter.count();
@@ -69,6 +70,33 @@ INSTANTIATE_TEST_SUITE_P(
                       Case{"gp_oracle_label_least_informative", "gp", "oracle", "least-informative", {"s"}},
                       Case{"gp_three_features", "gp", "estimate-difference", "fifo", {"s", "xdot", "u_prev"}}),
     [](const auto& param_info) { return std::string(param_info.param.name); });
+
+// The rig's path: a streamed reference, late and missed samples, and a warm start.
+TEST(ControllerAllocation, RigStepAndWarmStartAllocateNothing) {
+  TrajectoryParams external;
+  external.kind = TrajectoryKind::kExternal;
+  SmcController ctrl(ControllerParams{}, external, 0.01);
+  for (int k = 0; k < 50; ++k) ctrl.step({0.01 * k, 1e-3 * k, ReferenceSample{1e-3 * k, 0.1, 0.0, 0.0}});
+  const GpWindow saved = ctrl.gp_window();
+  ASSERT_GT(saved.size(), 0U);
+
+  double checksum = 0.0;
+  long allocations = 0;
+  {
+    test::CountAllocations counter;
+    ctrl.warm_start(saved);
+    double t = 0.0;
+    for (int k = 0; k < 1000; ++k) {
+      t += (k % 10 == 9) ? 0.02 : 0.01 + 1e-4 * std::sin(k);  // jitter, and every tenth tick missed
+      const ReferenceSample r{0.2 * std::sin(t), 0.2 * std::cos(t), -0.2 * std::sin(t), -0.2 * std::cos(t)};
+      const ControlOutput out = ctrl.step({t, r.position + 1e-4 * std::sin(9.0 * t), r});
+      checksum += out.u;
+    }
+    allocations = counter.count();
+  }
+  EXPECT_EQ(allocations, 0);
+  EXPECT_TRUE(std::isfinite(checksum));
+}
 
 // The counter itself works (so a zero above means something).
 TEST(ControllerAllocation, CounterSeesAnAllocation) {

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "ehagp/control/controller.hpp"
+#include "ehagp/sim/simulated_controller.hpp"
 
 namespace ehagp {
 namespace {
@@ -31,7 +32,7 @@ Ref paper_ref(double t) {
 }
 
 ControllerParams base_params(const char* compensator) {
-  ControllerParams p;
+  ControllerParams p = ControllerParams::paper();
   p.compensator = parse_mode<CompensatorKind>("controller.compensator", compensator);
   p.smc.lambda = 25.0;
   p.smc.phi = 0.8;
@@ -153,10 +154,9 @@ TEST(SmcController, OracleFirstTick) {
   // oracle d = x''' - f_hat - b_hat u_prev with u_prev = 0: 2 - 1.5 = 0.5;
   // sigma_d = 0, so kappa = eta + |d| + (|d| + 0) = 0.5 + 0.5 + 0.5 = 1.5.
   const ControllerParams p = base_params("oracle");
-  SmcController c(p, TrajectoryParams{}, kTc);
+  SimulatedController c(p, TrajectoryParams{}, kTc);
   const double t = 3.0, y = 0.05;
-  TickInput in{t, y, 2.0};
-  const ControlOutput out = c.step(in);
+  const ControlOutput out = c.step({t, y}, 2.0);
   EXPECT_EQ(out.d_hat, 0.5);
   EXPECT_EQ(out.sigma_d, 0.0);
   EXPECT_EQ(out.kappa, 1.5);
@@ -165,8 +165,8 @@ TEST(SmcController, OracleFirstTick) {
 }
 
 TEST(SmcController, OracleWithoutOracleSignalIsFlaggedAndFinite) {
-  SmcController c(base_params("oracle"), TrajectoryParams{}, kTc);
-  const ControlOutput out = c.step({3.0, 0.05});  // oracle_jerk = NaN, as on a rig
+  SimulatedController c(base_params("oracle"), TrajectoryParams{}, kTc);
+  const ControlOutput out = c.step({3.0, 0.05}, std::numeric_limits<double>::quiet_NaN());
   EXPECT_NE(out.flags & kFlagNoOracle, 0U);
   EXPECT_TRUE(std::isfinite(out.u));
   EXPECT_EQ(out.d_hat, 0.0);
@@ -201,15 +201,15 @@ TEST(SmcController, EstimateDifferenceLabelOfThePreviousTick) {
 TEST(SmcController, OracleLabel) {
   ControllerParams p = base_params("gp");
   p.label = LabelSource::kOracle;
-  SmcController c(p, TrajectoryParams{}, kTc);
-  const ControlOutput o1 = c.step({3.0, 0.038, 4.0});
-  const ControlOutput o2 = c.step({3.01, 0.0384, -7.0});
+  SimulatedController c(p, TrajectoryParams{}, kTc);
+  const ControlOutput o1 = c.step({3.0, 0.038}, 4.0);
+  const ControlOutput o2 = c.step({3.01, 0.0384}, -7.0);
   expect_close(-7.0 - p.smc.f_hat - p.smc.b_hat * o1.u, o2.label, "oracle label");
 }
 
 TEST(SmcController, NoGpForOtherCompensators) {
   SmcController a(base_params("none"), TrajectoryParams{}, kTc);
-  SmcController b(base_params("oracle"), TrajectoryParams{}, kTc);
+  SimulatedController b(base_params("oracle"), TrajectoryParams{}, kTc);
   EXPECT_EQ(a.gp(), nullptr);
   EXPECT_EQ(b.gp(), nullptr);
 }
@@ -219,6 +219,18 @@ TEST(SmcController, RejectsBadParameters) {
   EXPECT_THROW(SmcController(p, TrajectoryParams{}, 0.0), std::invalid_argument);
   p.smc.lambda = -1;
   EXPECT_THROW(SmcController(p, TrajectoryParams{}, kTc), std::invalid_argument);
+}
+
+// A rig has no true jerk: SmcController refuses the oracle, SimulatedController takes it.
+TEST(SmcController, RejectsTheOracleOnARig) {
+  EXPECT_THROW(SmcController(base_params("oracle"), TrajectoryParams{}, kTc), std::invalid_argument);
+  ControllerParams p = base_params("gp");
+  p.label = LabelSource::kOracle;
+  EXPECT_THROW(SmcController(p, TrajectoryParams{}, kTc), std::invalid_argument);
+  EXPECT_NO_THROW(SimulatedController(p, TrajectoryParams{}, kTc));
+  TrajectoryParams external;
+  external.kind = TrajectoryKind::kExternal;
+  EXPECT_THROW(SimulatedController(p, external, kTc), std::invalid_argument);
 }
 
 // ---------------------------------------------------------------------------
@@ -245,17 +257,18 @@ ControllerParams tuned_like(const char* compensator) {
 // A measured position near the reference with a wobble, and an oracle jerk.
 TickInput input_at(int k) {
   const double t = k * kTc;
-  return {t, paper_ref(t).p + 1e-3 * std::sin(7.0 * t) + 2e-4 * std::cos(31.0 * t), 0.3 * std::sin(3.0 * t)};
+  return {t, paper_ref(t).p + 1e-3 * std::sin(7.0 * t) + 2e-4 * std::cos(31.0 * t)};
 }
+double oracle_at(int k) { return 0.3 * std::sin(3.0 * k * kTc); }
 
 TEST(SmcController, TwoControllersGiveBitIdenticalOutputs) {
   for (const char* comp : {"none", "gp", "oracle"}) {
-    SmcController a(tuned_like(comp), TrajectoryParams{}, kTc);
-    SmcController b(tuned_like(comp), TrajectoryParams{}, kTc);
+    SimulatedController a(tuned_like(comp), TrajectoryParams{}, kTc);
+    SimulatedController b(tuned_like(comp), TrajectoryParams{}, kTc);
     int mismatches = 0;
     for (int k = 0; k < 3000; ++k) {
       const TickInput in = input_at(k);
-      if (bits(a.step(in)) != bits(b.step(in))) ++mismatches;
+      if (bits(a.step(in, oracle_at(k))) != bits(b.step(in, oracle_at(k)))) ++mismatches;
     }
     EXPECT_EQ(mismatches, 0) << comp;
   }

@@ -128,21 +128,21 @@ TEST(Soak, OneHourOfSmcGpStreamsInConstantMemory) {
               rss_before, rss_after);
 }
 
-// The same hour through SmcController + run_closed_loop, then the GP itself:
+// The same hour through SimulatedController + run_closed_loop, then the GP itself:
 // a full window, nothing non-finite fed to it, and a factor that still matches
 // a fresh factorization after 360 000 sliding updates.
 TEST(Soak, GpFactorDoesNotDriftOverOneHour) {
   const Scenario s = soak_scenario(kHourS);
   s.validate();
   const EhaPlant plant(s.plant);
-  SmcController controller(s.controller, s.trajectory, s.simulation.control_period_s());
+  SimulatedController controller(s.controller, s.trajectory, s.simulation.control_period_s());
   ASSERT_NE(controller.gp(), nullptr);
 
   HealthCheck rows;
   const RunStatus status = run_closed_loop(plant, s.simulation, s.sensor, controller, rows);
   expect_healthy(rows, status.diverged, status.interrupted, status.diverged_reason);
 
-  OnlineGp* gp = controller.gp();
+  const OnlineGp* gp = controller.gp();
   EXPECT_EQ(gp->size(), gp->capacity()) << "the window is full after an hour";
   const GpDiagnostics& d = gp->diagnostics();
   EXPECT_GE(d.added, kHourTicks - 2 - gp->capacity()) << "nearly every tick adds a pair";
@@ -150,7 +150,7 @@ TEST(Soak, GpFactorDoesNotDriftOverOneHour) {
   EXPECT_EQ(d.rejected_wrong_dimension, 0U);
   EXPECT_EQ(d.invalid_queries, 0U);
 
-  const double drift = gp->check_consistency();
+  const double drift = controller.gp_consistency_error();
   EXPECT_TRUE(std::isfinite(drift));
   EXPECT_LT(drift, 1e-9) << "max |L - L_fresh| / max |L_fresh| after an hour";
   std::printf("soak: GP after 1 h: %llu added, %llu evicted, %llu jitter repairs, %llu rejected; "

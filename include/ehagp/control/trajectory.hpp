@@ -14,6 +14,8 @@ enum class TrajectoryKind {
   kSine,          // "sine":   x_d = offset + A sin(2 pi t / T)
   kPointToPoint,  // "point-to-point": from start to end over move_time_s, beginning at start_time_s,
                   // with the 7th-order polynomial whose velocity, acceleration and jerk vanish at both ends
+  kExternal,      // "external": streamed by a rig with each sample (TickInput::reference); zero here.
+                  // Not for simulations (SimulatedController rejects it).
 };
 std::span<const Named<TrajectoryKind>> mode_names(TrajectoryKind) noexcept;
 
@@ -28,7 +30,7 @@ struct TrajectoryParams {
   double move_time_s = 5.0;
 
   void validate() const;
-  // Largest |x_d| over all time (for the stroke check), m.
+  // Largest |x_d| over all time (for the stroke check), m; 0 for external (the rig bounds its own).
   double max_abs_position_m() const;
 };
 

@@ -102,6 +102,9 @@ class OnlineGp {
   // fails); records it in the diagnostics. The model itself is not changed.
   // Allocates a workspace on first use unless consistency_check_interval > 0.
   double check_consistency();
+  // The same drift, without recording it: for read-only holders (SmcController::gp()).
+  // Allocates two factor-sized workspaces; may throw std::bad_alloc.
+  double consistency_error() const;
 
   // Drops every pair and resets the diagnostics.
   void clear() noexcept;
@@ -113,6 +116,8 @@ class OnlineGp {
   void update_inverse_diagonal_for_append(double pivot) noexcept;
   void update_inverse_diagonal_for_removal(std::size_t index) noexcept;
   double consistency_drift() noexcept;
+  // max |current - fresh| / max |fresh| for fresh = the factor of the stored pairs (computed into it).
+  double drift_between(const SlidingCholesky& current, SlidingCholesky& fresh) const noexcept;
   double record_consistency() noexcept;  // consistency_drift() into the diagnostics
 
   RbfKernel kernel_;

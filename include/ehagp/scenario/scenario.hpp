@@ -22,7 +22,7 @@ struct Scenario {
   SimulationParams simulation;
   SensorParams sensor;
   TrajectoryParams trajectory;
-  ControllerParams controller;
+  ControllerParams controller = ControllerParams::paper();  // not ControllerParams{}: the tuned values
 
   // Every piece's validate(), plus the checks across pieces (the trajectory within the stroke).
   void validate() const;

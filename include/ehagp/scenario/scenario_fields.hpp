@@ -53,7 +53,8 @@ void visit_scenario_fields(Scenario& s, Visitor&& v) {
   v("sensor", "seed", s.sensor.seed, "noise seed, integer >= 0");
 
   TrajectoryParams& tr = s.trajectory;
-  v("trajectory", "kind", tr.kind, "cosine: offset + A[1 - cos(2 pi t/T)] | sine | point-to-point");
+  v("trajectory", "kind", tr.kind,
+    "cosine: offset + A[1 - cos(2 pi t/T)] | sine | point-to-point | external (streamed by a rig)");
   v("trajectory", "amplitude_m", tr.amplitude_m, "A, m (cosine, sine)");
   v("trajectory", "period_s", tr.period_s, "T, s, > 0 (cosine, sine)");
   v("trajectory", "offset_m", tr.offset_m, "offset, m (cosine, sine)");

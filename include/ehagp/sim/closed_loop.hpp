@@ -5,10 +5,10 @@
 
 #include <atomic>
 
-#include "ehagp/control/controller.hpp"
 #include "ehagp/plant/eha_plant.hpp"
 #include "ehagp/sim/run_record.hpp"
 #include "ehagp/sim/sensor.hpp"
+#include "ehagp/sim/simulated_controller.hpp"
 #include "ehagp/sim/simulation_params.hpp"
 #include "ehagp/sim/tick_sink.hpp"
 
@@ -18,10 +18,10 @@ namespace ehagp {
 // divergence bound is crossed (that tick is the last row), or until *stop
 // becomes true (checked before every tick), sending each row to sink.
 RunStatus run_closed_loop(const EhaPlant& plant, const SimulationParams& sim, const SensorParams& sensor,
-                          SmcController& controller, TickSink& sink, const std::atomic<bool>* stop = nullptr);
+                          SimulatedController& controller, TickSink& sink, const std::atomic<bool>* stop = nullptr);
 
 // The same run kept whole in memory.
 RunRecord run_closed_loop(const EhaPlant& plant, const SimulationParams& sim, const SensorParams& sensor,
-                          SmcController& controller, const std::atomic<bool>* stop = nullptr);
+                          SimulatedController& controller, const std::atomic<bool>* stop = nullptr);
 
 }  // namespace ehagp

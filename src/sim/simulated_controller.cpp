@@ -1,0 +1,23 @@
+#include "ehagp/sim/simulated_controller.hpp"
+
+#include <stdexcept>
+
+namespace ehagp {
+namespace {
+
+const TrajectoryParams& simulable(const TrajectoryParams& trajectory) {
+  if (trajectory.kind == TrajectoryKind::kExternal) {
+    throw std::invalid_argument(
+        "trajectory.kind = \"external\" is not allowed in a simulation: the reference is streamed by a rig; "
+        "it must be one of cosine, sine, point-to-point");
+  }
+  return trajectory;
+}
+
+}  // namespace
+
+SimulatedController::SimulatedController(const ControllerParams& params, const TrajectoryParams& trajectory,
+                                         double control_period_s)
+    : SmcController(params, simulable(trajectory), control_period_s, AllowOracle{}) {}
+
+}  // namespace ehagp
