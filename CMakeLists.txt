@@ -1,15 +1,17 @@
 cmake_minimum_required(VERSION 3.25)
-project(ehagp VERSION 0.1.0 LANGUAGES CXX)
+project(ehagp VERSION 0.2.0 LANGUAGES CXX)
 
 option(EHAGP_BUILD_TESTS "Build the unit, oracle and closed-loop tests" ON)
 option(EHAGP_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(EHAGP_BUILD_FUZZERS "Build the libFuzzer targets in fuzz/ (needs clang)" OFF)
+option(EHAGP_BUILD_EXAMPLES "Build the examples in examples/ (rig programs using ehagp::control)" ON)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+include(GNUInstallDirs)
 
 # Every dependency is a Debian package; nothing is downloaded.
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
@@ -18,14 +20,19 @@ find_package(CLI11 REQUIRED)
 find_package(SUNDIALS REQUIRED COMPONENTS cvode nvecserial)
 
 # One static library per piece (src/<piece>/CMakeLists.txt), dependencies in one
-# direction as in DESIGN.md; `ehagp` links them all.
+# direction as in DESIGN.md; `ehagp` links them all. Each piece is also ehagp::<piece>
+# and is installed in the export set of its package component (cmake/ehagp_package.cmake).
 # ehagp_add_piece(<piece> SOURCES <files>... DEPS <targets>...)
+include(cmake/ehagp_package.cmake)
 function(ehagp_add_piece piece)
   cmake_parse_arguments(arg "" "" "SOURCES;DEPS" ${ARGN})
   add_library(ehagp_${piece} STATIC ${arg_SOURCES})
-  target_include_directories(ehagp_${piece} PUBLIC ${PROJECT_SOURCE_DIR}/include)
+  add_library(ehagp::${piece} ALIAS ehagp_${piece})
+  target_include_directories(ehagp_${piece} PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+                                                   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
   target_link_libraries(ehagp_${piece} PUBLIC ${arg_DEPS})
   target_compile_options(ehagp_${piece} PRIVATE -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
+  ehagp_install_piece(${piece})
 endfunction()
 
 set(ehagp_pieces common plant integrate estimate gp control sim scenario io sweep)
@@ -33,13 +40,19 @@ foreach(piece ${ehagp_pieces})
   add_subdirectory(src/${piece})
 endforeach()
 add_library(ehagp INTERFACE)
+add_library(ehagp::ehagp ALIAS ehagp)
 foreach(piece ${ehagp_pieces})
   if(TARGET ehagp_${piece})
     target_link_libraries(ehagp INTERFACE ehagp_${piece})
   endif()
 endforeach()
+ehagp_install_piece(ehagp)
 
 add_subdirectory(apps/ehagp)
+if(EHAGP_BUILD_EXAMPLES)
+  add_subdirectory(examples)
+endif()
+ehagp_install_package()
 
 if(EHAGP_BUILD_TESTS)
   enable_testing()
@@ -58,7 +71,7 @@ if(EHAGP_BUILD_TESTS)
       EHAGP_CLI_PATH="${CMAKE_BINARY_DIR}/bin/ehagp")
     gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
   endfunction()
-  foreach(piece plant integrate estimate gp control sim scenario io sweep integration)
+  foreach(piece plant integrate estimate gp control sim scenario io sweep integration package)
     add_subdirectory(tests/${piece})
   endforeach()
 endif()

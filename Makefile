@@ -1,5 +1,5 @@
 # The README's two commands are `make demo` and `make test`; everything else is a helper.
-.PHONY: deps configure build test test-sanitize test-threads demo figures results experiments bench clean
+.PHONY: deps configure build test install test-sanitize test-threads demo figures results experiments bench clean
 
 deps:
 	@bash scripts/install_deps.sh
@@ -12,6 +12,12 @@ build: configure
 
 test: build
 	@ctest --preset release
+
+# The CMake package, the CLI, headers, docs and tools: make install PREFIX=/opt/ehagp
+# (default /usr/local), then find_package(ehagp 0.2 CONFIG) with CMAKE_PREFIX_PATH=PREFIX.
+PREFIX ?= /usr/local
+install: build
+	@cmake --install build/release --prefix "$(PREFIX)"
 
 test-sanitize: deps
 	@cmake --preset asan > /dev/null

@@ -71,9 +71,21 @@ std::string metrics_table(const std::vector<Metrics>& runs) {
   return os.str();
 }
 
+namespace {
+
+// $EHAGP_TOOLS_DIR, else an installed CLI's <prefix>/share/ehagp/tools, else the source tree's tools/.
+fs::path tools_dir() {
+  if (const char* env = std::getenv("EHAGP_TOOLS_DIR")) return env;
+  std::error_code ec;
+  const fs::path installed = fs::read_symlink("/proc/self/exe", ec).parent_path().parent_path() / "share/ehagp/tools";
+  if (!ec && fs::exists(installed / "plot_figures.py", ec)) return installed;
+  return EHAGP_TOOLS_DIR;
+}
+
+}  // namespace
+
 bool draw_figures(const std::string& dir, std::ostream& log) {
-  const char* env = std::getenv("EHAGP_TOOLS_DIR");
-  const fs::path script = fs::path(env != nullptr ? env : EHAGP_TOOLS_DIR) / "plot_figures.py";
+  const fs::path script = tools_dir() / "plot_figures.py";
   const std::string python = "/usr/bin/python3";
   if (!fs::exists(script)) {
     log << "figures: " << script.string() << " not found; set EHAGP_TOOLS_DIR to the repository's tools/\n";
