@@ -77,7 +77,7 @@ namespace {
 fs::path tools_dir() {
   if (const char* env = std::getenv("EHAGP_TOOLS_DIR")) return env;
   std::error_code ec;
-  const fs::path installed = fs::read_symlink("/proc/self/exe", ec).parent_path().parent_path() / "share/ehagp/tools";
+  fs::path installed = fs::read_symlink("/proc/self/exe", ec).parent_path().parent_path() / "share/ehagp/tools";
   if (!ec && fs::exists(installed / "plot_figures.py", ec)) return installed;
   return EHAGP_TOOLS_DIR;
 }
