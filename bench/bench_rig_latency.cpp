@@ -5,7 +5,8 @@
 // replayed cyclically with the time running on, so every window sees the same
 // realistic signal whether or not it would keep the loop stable.
 // Prints one markdown row per window: median, p99, p99.9, p99.99, max (ns), the
-// ticks over 10 us, the clock's own cost, and the load average when it started.
+// ticks over 10 us and 100 us, the same for pairs of clock reads with nothing between
+// (the machine's own interruptions), and the load average.
 // Run: build/release/bin/bench_rig_latency [TICKS]   (a small program, not Google Benchmark)
 
 #include <algorithm>
@@ -97,9 +98,9 @@ int main(int argc, char** argv) {
   y.pop_back();  // x(90 s) = x(0): one period of the replay is 9000 ticks
   const double tc = s.simulation.control_period_s();
 
-  // The clock's own cost: two reads back to back.
+  // The clock's own cost and the machine's interruptions: TICKS pairs of reads with nothing between.
   Histogram clock_cost;
-  for (int i = 0; i < 1'000'000; ++i) {
+  for (long long i = 0; i < ticks; ++i) {
     const auto a = Clock::now();
     clock_cost.add(ns_between(a, Clock::now()));
   }
@@ -108,6 +109,15 @@ int main(int argc, char** argv) {
               load_average().c_str(), static_cast<long long>(clock_cost.quantile(0.5)));
   std::printf("| compensator, GP window N | median (ns) | p99 (ns) | p99.9 (ns) | p99.99 (ns) | max (ns) | ticks > 10 us | ticks > 100 us |\n");
   std::printf("|---:|---:|---:|---:|---:|---:|---:|---:|\n");
+  const auto row = [](const std::string& name, const Histogram& h) {
+    std::printf("| %s | %lld | %lld | %lld | %lld | %lld | %llu | %llu |\n", name.c_str(),
+                static_cast<long long>(h.quantile(0.5)), static_cast<long long>(h.quantile(0.99)),
+                static_cast<long long>(h.quantile(0.999)), static_cast<long long>(h.quantile(0.9999)),
+                static_cast<long long>(h.max()), static_cast<unsigned long long>(h.above(10'000)),
+                static_cast<unsigned long long>(h.above(100'000)));
+    std::fflush(stdout);
+  };
+  row("clock reads only (no step)", clock_cost);
   // window 0: plain SMC (no GP), the floor the GP's cost adds to.
   for (const std::size_t window : {std::size_t{0}, std::size_t{10}, std::size_t{20}, std::size_t{50}, std::size_t{100}}) {
     ehagp::ControllerParams p;  // the defaults a rig gets
@@ -127,14 +137,8 @@ int main(int argc, char** argv) {
       checksum += out.u;
       h.add(ns_between(t0, t1));
     }
-    const std::string name = window == 0 ? std::string("none (plain SMC)") : "gp, N = " + std::to_string(window);
-    std::printf("| %s | %lld | %lld | %lld | %lld | %lld | %llu | %llu |\n", name.c_str(),
-                static_cast<long long>(h.quantile(0.5)), static_cast<long long>(h.quantile(0.99)),
-                static_cast<long long>(h.quantile(0.999)), static_cast<long long>(h.quantile(0.9999)),
-                static_cast<long long>(h.max()), static_cast<unsigned long long>(h.above(10'000)),
-                static_cast<unsigned long long>(h.above(100'000)));
+    row(window == 0 ? std::string("none (plain SMC)") : "gp, N = " + std::to_string(window), h);
     if (!std::isfinite(checksum)) std::printf("(a non-finite u in the run above)\n");
-    std::fflush(stdout);
   }
   std::printf("\nload average at end: %s\n", load_average().c_str());
   return 0;
