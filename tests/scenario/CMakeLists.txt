@@ -6,3 +6,7 @@ target_link_libraries(scenario_modes_test PRIVATE ehagp_io)
 
 ehagp_add_test(rate_design_test rate_design_test.cpp)
 target_link_libraries(rate_design_test PRIVATE ehagp)
+
+# Issue 14: ControllerParams{} = cobem2019-tuned, ControllerParams::paper() = cobem2019.
+ehagp_add_test(controller_defaults_test controller_defaults_test.cpp)
+target_link_libraries(controller_defaults_test PRIVATE ehagp_io)
