@@ -24,5 +24,6 @@ void add_reproduce_command(CLI::App& app, Action& action);
 void add_sweep_command(CLI::App& app, Action& action);
 void add_sweep_merge_command(CLI::App& app, Action& action);
 void add_fit_gp_command(CLI::App& app, Action& action);
+void add_rig_sim_command(CLI::App& app, Action& action);
 
 }  // namespace ehagp::cli

@@ -21,6 +21,7 @@ int run_command_line(int argc, char** argv) {
   add_sweep_command(app, action);
   add_sweep_merge_command(app, action);
   add_fit_gp_command(app, action);
+  add_rig_sim_command(app, action);
   add_simulate_command(app, action);
   add_params_command(app, action);
   add_config_command(app, action);
