@@ -8,12 +8,14 @@
 //
 // Usage: rig_loop --connect A.B.C.D:PORT [--out DIR] [--duration S] [--rate HZ]
 //                 [--controller smc-gp|smc] [--timeout N] [--deadline F] [--priority P] [--wait S]
+//                 [--u-max V]
 // Exit: 0 the session ended (duration, or the rig said stop), 1 a run-time
 // failure, 2 bad command line, 4 the rig stopped answering for N periods,
 // 130 Ctrl-C. On every exit after the start, the last command sent is 0 V.
 
 #include <atomic>
 #include <charconv>
+#include <cmath>
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
@@ -55,6 +57,7 @@ struct Options {
   double deadline = 0.5;  // fraction of the period after the tick time by which u must be sent
   int priority = 80;
   double wait_s = 30.0;
+  double u_max_V = 0.0;  // |u| <= u_max_V (controller.u_max_V); 0 = off, as in the scenario
 };
 
 double parse_number(const std::string& option, const std::string& text) {
@@ -64,6 +67,16 @@ double parse_number(const std::string& option, const std::string& text) {
     throw std::invalid_argument(option + " = \"" + text + "\" is not a number");
   }
   return v;
+}
+
+// A whole number in [lo, hi].
+int parse_count(const std::string& option, const std::string& text, int lo, int hi) {
+  const double v = parse_number(option, text);
+  if (v != std::floor(v) || v < lo || v > hi) {
+    throw std::invalid_argument(option + " = " + text + ": allowed is a whole number in [" + std::to_string(lo) + ", " +
+                                std::to_string(hi) + "]");
+  }
+  return static_cast<int>(v);
 }
 
 Options parse(int argc, char** argv) {
@@ -77,10 +90,11 @@ Options parse(int argc, char** argv) {
     else if (arg == "--duration") o.duration_s = parse_number(arg, value);
     else if (arg == "--rate") o.rate_hz = parse_number(arg, value);
     else if (arg == "--controller") o.controller = value;
-    else if (arg == "--timeout") o.timeout_periods = static_cast<int>(parse_number(arg, value));
+    else if (arg == "--timeout") o.timeout_periods = parse_count(arg, value, 1, 1'000'000);
     else if (arg == "--deadline") o.deadline = parse_number(arg, value);
-    else if (arg == "--priority") o.priority = static_cast<int>(parse_number(arg, value));
+    else if (arg == "--priority") o.priority = parse_count(arg, value, 1, 99);
     else if (arg == "--wait") o.wait_s = parse_number(arg, value);
+    else if (arg == "--u-max") o.u_max_V = parse_number(arg, value);
     else throw std::invalid_argument("unknown option " + arg);
   }
   if (o.connect.empty()) throw std::invalid_argument("--connect A.B.C.D:PORT is required");
@@ -89,16 +103,15 @@ Options parse(int argc, char** argv) {
   if (o.controller != "smc-gp" && o.controller != "smc") {
     throw std::invalid_argument("--controller = \"" + o.controller + "\": allowed are smc-gp, smc");
   }
-  if (o.timeout_periods < 1) throw std::invalid_argument("--timeout must be >= 1 period");
   if (!(o.deadline > 0.0 && o.deadline < 1.0)) throw std::invalid_argument("--deadline must be in (0, 1) periods");
-  if (o.priority < 1 || o.priority > 99) throw std::invalid_argument("--priority must be in [1, 99]");
   if (!(o.wait_s > 0.0)) throw std::invalid_argument("--wait must be > 0 s");
+  if (o.u_max_V < 0.0) throw std::invalid_argument("--u-max must be >= 0 V (0 = no saturation)");
   return o;
 }
 
 // The cobem2019-tuned controller (configs/cobem2019-tuned.toml): the library's
 // defaults are the printed values, which diverge (README).
-ehagp::ControllerParams controller_params(const std::string& name) {
+ehagp::ControllerParams controller_params(const std::string& name, double u_max_V) {
   ehagp::ControllerParams p;
   p.compensator = name == "smc" ? "none" : "gp";
   p.differentiator.lipschitz = 1.0;
@@ -106,6 +119,7 @@ ehagp::ControllerParams controller_params(const std::string& name) {
   p.smc.boundary_layer = "sampled";
   if (name == "smc") p.smc.kappa = 10000.0;
   p.gp.window = 10;
+  p.smc.u_max_V = u_max_V;
   return p;
 }
 
@@ -176,7 +190,7 @@ void end_session(const ehagp::rig::UdpSocket& sock, const sockaddr_in& rig, std:
 int run(const Options& o) {
   const sockaddr_in rig = ehagp::rig::parse_endpoint(o.connect, "--connect");
   const double tc = 1.0 / o.rate_hz;
-  ehagp::SmcController controller(controller_params(o.controller), ehagp::TrajectoryParams{}, tc);
+  ehagp::SmcController controller(controller_params(o.controller, o.u_max_V), ehagp::TrajectoryParams{}, tc);
   std::filesystem::create_directories(o.out);
   ehagp::LogCsvWriter log(o.out + "/log.csv");
   std::vector<TickTiming> timing;
@@ -338,7 +352,8 @@ int main(int argc, char** argv) {
     o = parse(argc, argv);
   } catch (const std::exception& e) {
     std::cerr << "rig_loop: " << e.what() << "\nusage: rig_loop --connect A.B.C.D:PORT [--out DIR] [--duration S] "
-              << "[--rate HZ] [--controller smc-gp|smc] [--timeout N] [--deadline F] [--priority P] [--wait S]\n";
+              << "[--rate HZ] [--controller smc-gp|smc] [--timeout N] [--deadline F] [--priority P] [--wait S] "
+                 "[--u-max V]\n";
     return kExitUsage;
   }
   try {

@@ -159,6 +159,10 @@ std::vector<BadInput> usage_rows() {
       {"cli_unknown_controller", "run --controller pid --out out", 2, {"--controller", "pid", "smc-gp"}},
       {"cli_unknown_scenario", "run --scenario nope --out out", 2, {"--scenario", "nope", "cobem2019-tuned"}},
       {"cli_two_subcommands", "params config", 2, {"Usage"}},
+      {"rig_sim_missing_listen", "rig-sim --out out", 2, {"--listen", "required"}},
+      {"rig_sim_host_name", "rig-sim --listen localhost:5600 --out out", 2, {"--listen", "localhost", "A.B.C.D:PORT"}},
+      {"rig_sim_bad_port", "rig-sim --listen 127.0.0.1:70000 --out out", 2, {"70000", "1..65535"}},
+      {"rig_sim_watchdog_zero", "rig-sim --listen 127.0.0.1:5600 --watchdog 0 --out out", 2, {"--watchdog", ">= 1"}},
   };
 }
 

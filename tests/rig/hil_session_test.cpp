@@ -186,6 +186,9 @@ TEST(HilSession, TenSecondsOnLoopbackTrackLikeTheOfflineRunWithTheSameDelay) {
   const double offline = offline_rms_with_one_tick_delay(s);
   std::cout << "HIL RMS e = " << hil * 1e3 << " mm, offline with one-tick delay " << offline * 1e3 << " mm\n";
   EXPECT_NEAR(hil, offline, 0.10 * offline);
+  std::size_t missed_ticks = 0;
+  for (const double m : log.missed) missed_ticks += m > 0 ? 1 : 0;
+  if (missed_ticks == 0) EXPECT_DOUBLE_EQ(hil, offline) << "every command was on time: the same computation";
 
   // No datagram lost either way: every measurement reached the loop, and the
   // rig got a command for each one but the last (answered after rig-sim said stop).
