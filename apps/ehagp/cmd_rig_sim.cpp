@@ -146,7 +146,7 @@ int rig_sim(const RigSimOptions& o) {
     }
     drain(sock, inbox);
     if (inbox.stopped) {
-      std::cerr << "rig-sim: the controller ended the session at t = " << static_cast<double>(k) * tc << " s\n";
+      std::cerr << "rig-sim: the controller ended the session at t = " << static_cast<double>(k) * tc << " s: valve at 0 V\n";
       break;
     }
     // The command answering sample k-1 is due before tick k.
