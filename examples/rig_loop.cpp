@@ -193,7 +193,7 @@ int run(const Options& o) {
   ehagp::SmcController controller(controller_params(o.controller, o.u_max_V), ehagp::TrajectoryParams{}, tc);
   std::filesystem::create_directories(o.out);
   ehagp::LogCsvWriter log(o.out + "/log.csv");
-  std::vector<TickTiming> timing;
+  std::vector<TickTiming> timing;  // one row a tick, for the report; reserved for up to an hour
   const double expected_ticks = std::min(o.duration_s, 3600.0) * o.rate_hz + 16.0;
   timing.reserve(static_cast<std::size_t>(expected_ticks));
 
@@ -236,8 +236,8 @@ int run(const Options& o) {
   c.last_sequence = first.datagram.sequence;
   const double t_first = first.datagram.time_s;
   // Tick time of sequence q: the first measurement's arrival plus (q - first)
-  // periods; moved later when the rig's samples come late (a stalled rig or VM).
-  std::int64_t origin_ns = first.at_ns;
+  // periods; moved when a sample arrives more than half a period off it.
+  std::int64_t origin_ns = first.arrived_ns;
   const auto tick_ns = [&](std::uint64_t q) {
     return origin_ns + static_cast<std::int64_t>(q - c.first_sequence) * tc_ns;
   };

@@ -105,6 +105,9 @@ int rig_sim(const RigSimOptions& o) {
   std::cerr << "rig-sim: " << s.name << " on " << rig::endpoint_text(sock.local_address()) << ", plant "
             << s.simulation.sim_rate_hz << " Hz, sensor " << s.simulation.control_rate_hz << " Hz, watchdog "
             << o.watchdog << " periods; waiting for a controller\n";
+  std::filesystem::create_directories(o.out);
+  AtomicFile log(o.out + "/rig.csv");  // removed again unless the session runs
+  log.stream() << "t,x,xdot,xddot,y,u,missed,watchdog,late_us\n";
   sockaddr_in peer{};
   if (!wait_for_hello(sock, o.wait_s, stop, peer)) {
     std::cerr << "rig-sim: no controller said hello within " << o.wait_s << " s\n";
@@ -113,9 +116,6 @@ int rig_sim(const RigSimOptions& o) {
   std::cerr << "rig-sim: controller at " << rig::endpoint_text(peer) << "\n";
   if (const std::string why = rig::use_fifo_scheduler(50); !why.empty()) std::cerr << "rig-sim: warning: " << why << "\n";
 
-  std::filesystem::create_directories(o.out);
-  AtomicFile log(o.out + "/rig.csv");
-  log.stream() << "t,x,xdot,xddot,y,u,missed,watchdog,late_us\n";
   State x = State::Zero();
   PlantDiagnostics diag;
   Inbox inbox;

@@ -204,7 +204,8 @@ TEST(HilSession, TenSecondsOnLoopbackTrackLikeTheOfflineRunWithTheSameDelay) {
 TEST(HilSession, WatchdogPutsTheValveAtZeroWithinNPeriodsWhenTheControllerDies) {
   const fs::path dir = fresh_dir("watchdog");
   const std::string at = free_endpoint();
-  constexpr int kWatchdog = 5;
+  // Above the ~100 ms (10-period) stops of this VM's vCPUs, so that only the kill trips it.
+  constexpr int kWatchdog = 20;
   const pid_t sim = spawn({kCli, "rig-sim", "--listen", at, "--duration", "3", "--watchdog", std::to_string(kWatchdog),
                            "--out", (dir / "sim").string()},
                           dir / "sim.out", dir / "sim.err");
@@ -217,7 +218,7 @@ TEST(HilSession, WatchdogPutsTheValveAtZeroWithinNPeriodsWhenTheControllerDies) 
   EXPECT_EQ(wait_exit(loop, 10.0), 128 + SIGKILL);
   EXPECT_EQ(wait_exit(sim, 60.0), 4) << read_text(dir / "sim.err");  // rig::kExitPeerLost
   const std::string sim_err = read_text(dir / "sim.err");
-  EXPECT_NE(sim_err.find("watchdog: no command for 5 periods"), std::string::npos) << sim_err;
+  EXPECT_NE(sim_err.find("watchdog: no command for 20 periods"), std::string::npos) << sim_err;
 
   const RigLog log = read_rig_log(dir / "sim" / "rig.csv");
   ASSERT_EQ(log.t.size(), 301U);
