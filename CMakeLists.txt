@@ -90,8 +90,3 @@ endif()
 if(EHAGP_BUILD_FUZZERS)
   add_subdirectory(fuzz)
 endif()
-
-# The controller process of a rig (docs/rig.md): the controller, the rig link and POSIX.
-add_executable(rig_loop examples/rig_loop.cpp)
-target_link_libraries(rig_loop PRIVATE ehagp_control ehagp_rig ehagp_io)
-target_compile_options(rig_loop PRIVATE -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)

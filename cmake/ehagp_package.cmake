@@ -5,6 +5,7 @@
 #
 #   component   pieces                          external packages
 #   control     common plant estimate gp control  Eigen3
+#               rig (the UDP rig link)          POSIX only
 #   sim         integrate sim                   SUNDIALS (cvode, nvecserial)
 #   scenario    scenario
 #   io          io                              tomlplusplus
@@ -21,7 +22,7 @@ set(ehagp_package_components control sim scenario io sweep ehagp)
 function(ehagp_component_of piece out)
   if(piece IN_LIST ehagp_package_components)
     set(${out} ${piece} PARENT_SCOPE)
-  elseif(piece MATCHES "^(common|plant|estimate|gp)$")
+  elseif(piece MATCHES "^(common|plant|estimate|gp|rig)$")
     set(${out} control PARENT_SCOPE)
   elseif(piece STREQUAL "integrate")
     set(${out} sim PARENT_SCOPE)

@@ -4,3 +4,10 @@ add_executable(rig_minimal rig_minimal.cpp)
 target_link_libraries(rig_minimal PRIVATE ehagp::control)
 target_compile_options(rig_minimal PRIVATE -Wall -Wextra -Wpedantic -Wshadow -Wconversion)
 install(TARGETS rig_minimal RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+
+# rig_loop: the controller process of a rig over UDP (docs/rig.md): ehagp::control, the
+# rig link (ehagp::rig, POSIX only) and ehagp::io for the log.csv writer of `ehagp run`.
+add_executable(rig_loop rig_loop.cpp)
+target_link_libraries(rig_loop PRIVATE ehagp::control ehagp::rig ehagp::io)
+target_compile_options(rig_loop PRIVATE -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
+install(TARGETS rig_loop RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

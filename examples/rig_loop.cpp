@@ -109,16 +109,10 @@ Options parse(int argc, char** argv) {
   return o;
 }
 
-// The cobem2019-tuned controller (configs/cobem2019-tuned.toml): the library's
-// defaults are the printed values, which diverge (README).
+// The library's defaults are the cobem2019-tuned controller (controller.hpp).
 ehagp::ControllerParams controller_params(const std::string& name, double u_max_V) {
   ehagp::ControllerParams p;
-  p.compensator = name == "smc" ? "none" : "gp";
-  p.differentiator.lipschitz = 1.0;
-  p.smc.b_hat = 380.0;
-  p.smc.boundary_layer = "sampled";
-  if (name == "smc") p.smc.kappa = 10000.0;
-  p.gp.window = 10;
+  if (name == "smc") p.compensator = "none";
   p.smc.u_max_V = u_max_V;
   return p;
 }
