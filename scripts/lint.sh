@@ -5,6 +5,7 @@
 #     build/release/compile_commands.json, and the include/ehagp headers they use;
 #   cppcheck (warning, performance, portability) on src/ apps/ include/, with
 #     the committed .cppcheck-suppressions.
+#   no merge-conflict markers in any tracked file.
 # tests/, bench/ and fuzz/ are not linted.
 #   LINT_JOBS=2 scripts/lint.sh ; LINT_ONLY=clang-tidy|cppcheck scripts/lint.sh
 set -euo pipefail
@@ -20,6 +21,13 @@ if [ ! -f "$db/compile_commands.json" ]; then
 fi
 
 status=0
+
+# Leftover merge-conflict markers in any tracked file (a bad merge once reached main).
+if markers=$(git -C "$root" grep -n -E '^(<<<<<<< |>>>>>>> )' -- . 2>/dev/null); then
+  echo "lint: merge-conflict markers:" >&2
+  echo "$markers" >&2
+  status=1
+fi
 
 if [ -z "$only" ] || [ "$only" = "clang-tidy" ]; then
   tidy="$(command -v clang-tidy-14 || command -v clang-tidy)"
