@@ -4,6 +4,7 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "ehagp/common/field_error.hpp"
 #include "ehagp/common/validate.hpp"
 #include "ehagp/estimate/differentiator.hpp"
 
@@ -28,7 +29,7 @@ double predicted_noise_tv_V_per_s(double bandwidth_rad_s, double period_s, doubl
   require_positive("control period", period_s);
   require_positive("controller.lambda", lambda);
   require_finite("controller.b_hat", b_hat);
-  if (b_hat == 0.0) throw std::invalid_argument("controller.b_hat = 0 is not allowed: it must be non-zero");
+  if (b_hat == 0.0) throw FieldError("controller.b_hat", "0", "finite and non-zero");
   require_non_negative("sensor std", sensor_std_m);
   DifferentiatorParams p;
   p.kind = DifferentiatorKind::kHighGain;
