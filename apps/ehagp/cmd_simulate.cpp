@@ -19,6 +19,8 @@ struct SimulateOptions {
   ScenarioOptions scenario;
   std::string input;
   std::string out;
+  double hold_gain_V_m = 0.0;
+  double hold_position_m = 0.0;
 };
 
 int simulate(const SimulateOptions& o) {
@@ -27,20 +29,24 @@ int simulate(const SimulateOptions& o) {
   CsvVoltageSource source(o.input);
   AtomicFile out(o.out);
   std::ostream& os = out.stream();
-  os << "t,x,xdot,xddot,u,PL,xv\n";
+  os << "t,x,xdot,xddot,u,PL,xv,y\n";
+  OpenLoopOptions options;
+  options.sensor = s.sensor;
+  options.hold_gain_V_m = o.hold_gain_V_m;
+  options.hold_position_m = o.hold_position_m;
   std::string line;
   OpenLoopSummary summary;
   const auto& stop = install_interrupt_handler();
   try {
     summary = replay_open_loop(plant, s.simulation, source, [&](const OpenLoopRow& r) {
       line.clear();
-      for (const double v : {r.t, r.x[0], r.x[1], r.x[2], r.u, r.load_pressure, r.spool}) {
+      for (const double v : {r.t, r.x[0], r.x[1], r.x[2], r.u, r.load_pressure, r.spool, r.y}) {
         line += shortest_double(v);
         line += ',';
       }
       line.back() = '\n';
       os << line;
-    }, &stop);
+    }, &stop, options);
   } catch (const InputError&) {
     throw;
   } catch (const std::runtime_error& e) {
@@ -64,7 +70,14 @@ void add_simulate_command(CLI::App& app, Action& action) {
   CLI::App* cmd = app.add_subcommand("simulate", "open-loop replay of a recorded voltage through the plant");
   opts->scenario.add_to(*cmd, "cobem2019");
   cmd->add_option("--input", opts->input, "CSV with header t,u (s, V); u held from each row to the next")->required();
-  cmd->add_option("--out", opts->out, "CSV to write: t,x,xdot,xddot,u,PL,xv, one row per plant step")->required();
+  cmd->add_option("--out", opts->out,
+                  "CSV to write: t,x,xdot,xddot,u,PL,xv,y, one row per plant step (y: the [sensor]'s measurement)")
+      ->required();
+  cmd->add_option("--hold-gain", opts->hold_gain_V_m,
+                  "V/m, >= 0: add the weak P loop u -= gain (y - hold-position) that keeps the rod in its stroke "
+                  "during an identification experiment (docs/identify.md); 0 = open loop")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--hold-position", opts->hold_position_m, "m, the position the hold keeps (default 0)");
   cmd->callback([opts, &action] { action = [opts] { return simulate(*opts); }; });
 }
 

@@ -253,6 +253,8 @@ Scenario load_scenario_file(const std::string& path, const Scenario& base) {
       sec->erase("base");
     }
   }
+  // [identified]: the estimates `ehagp identify` writes beside its [plant] (docs/identify.md), for people.
+  root.erase("identified");
   apply_table(s, root, path, true);
   return s;
 }

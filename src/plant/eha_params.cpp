@@ -25,6 +25,7 @@ void EhaParams::validate(std::string_view section) const {
   require_positive(key("valve_gain_right_m_V"), valve_gain_right_m_V);
   require_finite(key("deadzone_left_V"), deadzone_left_V);
   require_finite(key("deadzone_right_V"), deadzone_right_V);
+  require_non_negative(key("valve_bandwidth_hz"), valve_bandwidth_hz);
   require_less(key("deadzone_left_V"), deadzone_left_V, key("deadzone_right_V"), deadzone_right_V);
 }
 

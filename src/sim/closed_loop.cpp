@@ -60,9 +60,10 @@ RunStatus run_closed_loop(const EhaPlant& plant, const SimulationParams& sim, co
     row.t = t;
     row.x = x;
     // 1-5: sample, controller tick (differentiator, s, GP, control law).
-    row.control = controller.step({t, sensor.measure(x[0])}, plant.jerk(x, u_held));
+    row.control = controller.step({t, sensor.measure(x[0])}, plant.jerk(x, stepper.valve_voltage(u_held)));
     const double u = row.control.u;
-    row.d_true = plant.disturbance(x, u, row.control.f_hat, b_hat);  // eq. (11) at the applied u
+    // eq. (11) at the applied u (at the lagged valve voltage when the spool lags)
+    row.d_true = plant.disturbance(x, stepper.valve_voltage(u), row.control.f_hat, b_hat);
     row.flags = row.control.flags;
     if ((row.flags & kFlagGpRepair) != 0U) ++status.gp_repairs;
     if ((row.flags & kFlagSaturated) != 0U) ++status.saturations;

@@ -27,8 +27,14 @@ void check_time(double t) {
 
 OpenLoopSummary replay_open_loop(const EhaPlant& plant, const SimulationParams& sim, VoltageSource& source,
                                  const std::function<void(const OpenLoopRow&)>& sink,
-                                 const std::atomic<bool>* stop) {
+                                 const std::atomic<bool>* stop, const OpenLoopOptions& options) {
   sim.validate();
+  if (!(options.hold_gain_V_m >= 0.0 && std::isfinite(options.hold_gain_V_m))) {
+    throw std::invalid_argument("hold gain = " + std::to_string(options.hold_gain_V_m) +
+                                " V/m is not allowed: it must be finite and >= 0 (0 = open loop)");
+  }
+  if (!std::isfinite(options.hold_position_m)) throw std::invalid_argument("hold position must be finite");
+  PositionSensor sensor(options.sensor, sim.substeps());
   VoltageSample current;
   if (!source.next(current)) throw std::runtime_error("the voltage input has no data rows: it needs at least one");
   check_time(current.t);
@@ -43,8 +49,12 @@ OpenLoopSummary replay_open_loop(const EhaPlant& plant, const SimulationParams& 
   const double t0 = current.t;
   const double h = sim.plant_step_s();
   if (!(t0 + h > t0)) throw std::runtime_error("t = " + std::to_string(t0) + " s is too large: t + h rounds to t");
+  double hold = 0.0;  // the P loop's share of u over the coming step, V
+  const auto applied = [&] { return options.hold_gain_V_m > 0.0 ? current.u + hold : current.u; };
   const auto emit = [&](double t) {
-    sink(OpenLoopRow{t, x, current.u, plant.load_pressure(x), plant.spool_position(current.u)});
+    const double y = sensor.measure(x[0]);
+    if (options.hold_gain_V_m > 0.0) hold = -options.hold_gain_V_m * (y - options.hold_position_m);
+    sink(OpenLoopRow{t, x, applied(), plant.load_pressure(x), plant.spool_position(stepper.valve_voltage(applied())), y});
     ++summary.rows;
   };
   const auto take_next = [&]() {
@@ -75,14 +85,14 @@ OpenLoopSummary replay_open_loop(const EhaPlant& plant, const SimulationParams& 
     // Take in every change point before the end of this step (reading ahead as needed).
     while (has_next && next.t < t_step_end + 1e-12 * h) {
       if (next.t > t) {
-        stepper.advance(x, t, next.t - t, current.u, diag);
+        stepper.advance(x, t, next.t - t, applied(), diag);
         t = next.t;
       }
       take_next();
       if (has_next) t_end = std::max(t_end, next.t);
     }
     if (t_step_end > t_end + 1e-9 * h) break;
-    if (t_step_end > t) stepper.advance(x, t, t_step_end - t, current.u, diag);
+    if (t_step_end > t) stepper.advance(x, t, t_step_end - t, applied(), diag);
     t = t_step_end;
     emit(t);
   }

@@ -200,12 +200,13 @@ TEST_F(CliTest, SimulateWritesOneRowPerPlantStep) {
   EXPECT_FALSE(fs::exists(work_ / "x.csv.partial"));
   const auto lines = lines_of(slurp(work_ / "x.csv"));
   ASSERT_FALSE(lines.empty());
-  EXPECT_EQ(lines[0], "t,x,xdot,xddot,u,PL,xv");
+  EXPECT_EQ(lines[0], "t,x,xdot,xddot,u,PL,xv,y");
   // 500 Hz from t = 0 to the last sample's t = 0.05 s, both ends: 26 rows.
   ASSERT_EQ(lines.size(), 1U + 26U);
   for (std::size_t j = 1; j < lines.size(); ++j) {
     const auto cells = split(lines[j]);
-    ASSERT_EQ(cells.size(), 7U) << lines[j];
+    ASSERT_EQ(cells.size(), 8U) << lines[j];
+    EXPECT_EQ(cells[7], cells[1]) << "the default sensor is ideal: y = x; " << lines[j];
     const double t = std::stod(cells[0]);
     EXPECT_NEAR(t, 0.002 * static_cast<double>(j - 1), 1e-12) << lines[j];
     const double u = std::stod(cells[4]);

@@ -1,5 +1,5 @@
 # Tests of the sim piece: ehagp_add_test(<name> <sources>...).
-ehagp_add_test(sim_open_loop_test open_loop_test.cpp sensor_test.cpp)
+ehagp_add_test(sim_open_loop_test open_loop_test.cpp sensor_test.cpp valve_lag_test.cpp)
 target_link_libraries(sim_open_loop_test PRIVATE ehagp_sim)
 
 # Closed-loop runs go through the io piece (scenarios, run_scenario, write_log_csv).

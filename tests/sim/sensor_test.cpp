@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <vector>
@@ -86,6 +87,61 @@ TEST(PositionSensor, RejectsNegativeParameters) {
   p = {};
   p.quantization_m = -1.0;
   EXPECT_THROW(PositionSensor{p}, std::invalid_argument);
+  p = {};
+  p.delay_ticks = -1;
+  EXPECT_THROW(PositionSensor{p}, std::invalid_argument);
+  p.delay_ticks = 1001;
+  EXPECT_THROW(PositionSensor{p}, std::invalid_argument);
+  p = {};
+  p.nonlinearity_stroke_m = 0.0;
+  EXPECT_THROW(PositionSensor{p}, std::invalid_argument);
+}
+
+TEST(PositionSensor, RealismIsOffByDefault) {
+  const SensorParams p;
+  EXPECT_EQ(p.delay_ticks, 0);
+  EXPECT_EQ(p.nonlinearity_amplitude_m, 0.0);
+  EXPECT_EQ(p.noise_std_m, 0.0);
+  EXPECT_EQ(p.quantization_m, 0.0);
+}
+
+TEST(PositionSensor, DelayReportsThePositionOfDTicksAgo) {
+  SensorParams p;
+  p.delay_ticks = 3;
+  PositionSensor s(p);
+  // Before three ticks have passed the sensor holds the first position.
+  EXPECT_EQ(s.measure(1.0), 1.0);
+  EXPECT_EQ(s.measure(2.0), 1.0);
+  EXPECT_EQ(s.measure(3.0), 1.0);
+  EXPECT_EQ(s.measure(4.0), 1.0);
+  EXPECT_EQ(s.measure(5.0), 2.0);
+  EXPECT_EQ(s.measure(6.0), 3.0);
+  for (int k = 7; k < 50; ++k) EXPECT_EQ(s.measure(k), k - 3.0);
+}
+
+TEST(PositionSensor, DelayCountsTicksWhenSampledSeveralTimesPerTick) {
+  SensorParams p;
+  p.delay_ticks = 2;
+  PositionSensor s(p, 5);  // 5 samples per tick: 10 samples of delay
+  for (int k = 0; k < 10; ++k) s.measure(100.0 + k);
+  for (int k = 10; k < 40; ++k) EXPECT_EQ(s.measure(100.0 + k), 100.0 + k - 10);
+}
+
+TEST(PositionSensor, StrokeErrorHasTheConfiguredAmplitude) {
+  SensorParams p;
+  p.nonlinearity_amplitude_m = 40e-6;
+  p.nonlinearity_stroke_m = 0.2;
+  PositionSensor s(p);
+  // A sin(2 pi x / L): +A a quarter stroke up, -A a quarter stroke down, 0 at the ends and the middle.
+  EXPECT_NEAR(s.measure(0.05) - 0.05, 40e-6, 1e-15);
+  EXPECT_NEAR(s.measure(-0.05) + 0.05, -40e-6, 1e-15);
+  EXPECT_NEAR(s.measure(0.1) - 0.1, 0.0, 1e-15);
+  double worst = 0.0;
+  for (int i = -1000; i <= 1000; ++i) {
+    const double x = 1e-4 * i;
+    worst = std::max(worst, std::abs(s.measure(x) - x));
+  }
+  EXPECT_NEAR(worst, 40e-6, 1e-9);
 }
 
 }  // namespace

@@ -18,6 +18,7 @@ void apply_toml(Scenario& scenario, std::string_view text, const std::string& so
 
 // Reads and applies a scenario file onto base, or onto the built-in scenario
 // named by its `[scenario] base = "NAME"`; rejects missing, empty or binary files.
+// An [identified] table (written by `ehagp identify`) is skipped.
 Scenario load_scenario_file(const std::string& path, const Scenario& base);
 
 // Applies "section.key=value" assignments (value in TOML syntax; a bare word is

@@ -22,6 +22,9 @@ struct EhaParams {
   double valve_gain_right_m_V = 2.2e-6;     // kr, spool slope for u >= delta_r
   double deadzone_left_V = -1.1;            // delta_l
   double deadzone_right_V = 0.9;            // delta_r
+  // First-order spool lag: the valve follows u through 1/(1 + s/(2 pi f_v)) before
+  // the dead zone. 0 = off: the plant is exactly the third-order model of eq. (1).
+  double valve_bandwidth_hz = 0.0;          // f_v, Hz
 
   // Throws std::invalid_argument naming the field (as section.field), its value
   // and the allowed range; section is "plant" for the true plant, "nominal" for a model.

@@ -37,6 +37,8 @@ void visit_scenario_fields(Scenario& s, Visitor&& v) {
   v("scenario", "description", s.description, "free text");
 
   visit_plant_fields("plant", s.plant, v);
+  v("plant", "valve_bandwidth_hz", s.plant.valve_bandwidth_hz,
+    "f_v, first-order spool lag before the dead zone, Hz, >= 0 (0 = off: the third-order model)");
 
   SimulationParams& sim = s.simulation;
   v("simulation", "sim_rate_hz", sim.sim_rate_hz, "plant integration rate, Hz, in [1, 1e7]");
@@ -51,6 +53,10 @@ void visit_scenario_fields(Scenario& s, Visitor&& v) {
   v("sensor", "noise_std_m", s.sensor.noise_std_m, "std of Gaussian position noise, m, >= 0");
   v("sensor", "quantization_m", s.sensor.quantization_m, "position resolution, m, >= 0 (0 = none)");
   v("sensor", "seed", s.sensor.seed, "noise seed, integer >= 0");
+  v("sensor", "delay_ticks", s.sensor.delay_ticks, "transport delay, whole controller ticks, in [0, 1000] (0 = none)");
+  v("sensor", "nonlinearity_amplitude_m", s.sensor.nonlinearity_amplitude_m,
+    "A of the error A sin(2 pi x / L), m, >= 0 (0 = none; magnetostrictive: 40e-6)");
+  v("sensor", "nonlinearity_stroke_m", s.sensor.nonlinearity_stroke_m, "L, stroke of that error, m, > 0");
 
   TrajectoryParams& tr = s.trajectory;
   v("trajectory", "kind", tr.kind,

@@ -9,6 +9,7 @@
 #include <functional>
 
 #include "ehagp/plant/eha_plant.hpp"
+#include "ehagp/sim/sensor.hpp"
 #include "ehagp/sim/simulation_params.hpp"
 
 namespace ehagp {
@@ -31,6 +32,17 @@ struct OpenLoopRow {
   double u = 0.0;              // V, held input at t
   double load_pressure = 0.0;  // Pa
   double spool = 0.0;          // m
+  double y = 0.0;              // m, the sensor's measurement of x at t
+};
+
+// What the replay adds to the recorded voltage. By default nothing: u is the
+// recording and y = x. A position hold is the weak P loop a rig runs during an
+// identification experiment so the rod stays in its stroke:
+//   u(t) = u_recorded(t) - hold_gain_V_m (y(t_j) - hold_position_m), updated every plant step t_j.
+struct OpenLoopOptions {
+  SensorParams sensor;          // y of every row; its delay counts controller ticks (sim.substeps() rows each)
+  double hold_gain_V_m = 0.0;   // P gain, V/m, >= 0; 0 = open loop
+  double hold_position_m = 0.0;  // the position held, m
 };
 
 struct OpenLoopSummary {
@@ -42,9 +54,10 @@ struct OpenLoopSummary {
 // Starts from x = 0 at the first sample's time and ends at the last sample's
 // time, or when *stop becomes true (checked before every plant step).
 // Throws std::runtime_error for an empty source, a time that does not increase,
-// or a time beyond +-1e9 s (where t + h would round back to t).
+// or a time beyond +-1e9 s (where t + h would round back to t); std::invalid_argument
+// for bad options (a negative or non-finite gain, a bad sensor).
 OpenLoopSummary replay_open_loop(const EhaPlant& plant, const SimulationParams& sim, VoltageSource& source,
                                  const std::function<void(const OpenLoopRow&)>& sink,
-                                 const std::atomic<bool>* stop = nullptr);
+                                 const std::atomic<bool>* stop = nullptr, const OpenLoopOptions& options = {});
 
 }  // namespace ehagp

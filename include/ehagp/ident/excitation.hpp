@@ -1,0 +1,41 @@
+#pragma once
+// The voltage of an identification experiment (`ehagp excite`): a log chirp or
+// a random-phase multisine over [f_min, f_max], faded in and out, clipped to
+// u_max. It carries no position-holding part of its own: open loop, any
+// imbalance of the valve (dead-zone and gain asymmetry) integrates into a
+// drift, so it is played through the weak P loop of `simulate --hold-gain`
+// (docs/identify.md), as a rig runs it inside its position loop.
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "ehagp/sim/open_loop.hpp"
+
+namespace ehagp {
+
+enum class ExcitationKind { kChirp, kMultisine };
+
+// "chirp" | "multisine"; throws std::invalid_argument naming the allowed ones.
+ExcitationKind parse_excitation_kind(const std::string& name);
+
+struct ExcitationParams {
+  ExcitationKind kind = ExcitationKind::kMultisine;
+  double amplitude_V = 3.0;    // peak of the signal, V, > 0 (beyond the dead zone, to see its edges)
+  double f_min_hz = 0.5;       // lowest frequency, Hz, > 0
+  double f_max_hz = 80.0;      // highest frequency, Hz, > f_min, < rate / 2
+  double duration_s = 60.0;    // s, > 0
+  double rate_hz = 500.0;      // samples per second, > 0
+  double u_max_V = 10.0;       // clip, V, >= amplitude
+  double fade_s = 0.5;         // cosine fade in and out, s, >= 0
+  int lines = 40;              // multisine: number of log-spaced frequency lines, >= 1
+  std::uint64_t seed = 1;      // multisine phases
+
+  // Throws std::invalid_argument naming the option (as --kebab-case), its value and what is allowed.
+  void validate() const;
+};
+
+// Samples at t = k / rate, k = 0 .. duration * rate. Validates. Allocates the result.
+std::vector<VoltageSample> excitation(const ExcitationParams& p);
+
+}  // namespace ehagp

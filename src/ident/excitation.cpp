@@ -1,0 +1,90 @@
+#include "ehagp/ident/excitation.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <random>
+#include <sstream>
+#include <stdexcept>
+
+namespace ehagp {
+namespace {
+
+[[noreturn]] void reject(const char* option, double value, const std::string& allowed) {
+  std::ostringstream os;
+  os.precision(6);
+  os << option << " = " << value << " is not allowed: " << allowed;
+  throw std::invalid_argument(os.str());
+}
+
+constexpr double kTwoPi = 2.0 * std::numbers::pi;
+
+}  // namespace
+
+ExcitationKind parse_excitation_kind(const std::string& name) {
+  if (name == "chirp") return ExcitationKind::kChirp;
+  if (name == "multisine") return ExcitationKind::kMultisine;
+  throw std::invalid_argument("--kind = \"" + name + "\" is not allowed: it must be one of chirp, multisine");
+}
+
+void ExcitationParams::validate() const {
+  if (!(amplitude_V > 0.0 && std::isfinite(amplitude_V))) reject("--amplitude", amplitude_V, "it must be > 0 V");
+  if (!(rate_hz > 0.0 && rate_hz <= 1e6)) reject("--rate", rate_hz, "it must be in (0, 1e6] Hz");
+  if (!(duration_s > 0.0 && duration_s * rate_hz <= 1e8)) {
+    reject("--duration", duration_s, "it must be > 0 s and give at most 1e8 samples at --rate");
+  }
+  if (!(f_min_hz > 0.0 && std::isfinite(f_min_hz))) reject("--f-min", f_min_hz, "it must be > 0 Hz");
+  if (!(f_max_hz > f_min_hz && f_max_hz < 0.5 * rate_hz)) {
+    reject("--f-max", f_max_hz, "it must be above --f-min and below half of --rate (Nyquist)");
+  }
+  if (!(u_max_V >= amplitude_V && std::isfinite(u_max_V))) reject("--u-max", u_max_V, "it must be >= --amplitude");
+  if (!(fade_s >= 0.0 && 2.0 * fade_s <= duration_s)) reject("--fade", fade_s, "it must be in [0, duration / 2] s");
+  if (lines < 1 || lines > 10000) reject("--lines", lines, "it must be an integer in [1, 10000]");
+}
+
+std::vector<VoltageSample> excitation(const ExcitationParams& p) {
+  p.validate();
+  const auto n = static_cast<std::size_t>(std::floor(p.duration_s * p.rate_hz + 1e-9)) + 1;
+  std::vector<double> t(n), u(n);
+  for (std::size_t k = 0; k < n; ++k) t[k] = static_cast<double>(k) / p.rate_hz;
+
+  if (p.kind == ExcitationKind::kChirp) {
+    // Log sweep: the instantaneous frequency f_min (f_max/f_min)^(t/T) spends equal time per octave.
+    const double ratio = std::log(p.f_max_hz / p.f_min_hz);
+    for (std::size_t k = 0; k < n; ++k) {
+      const double phase = kTwoPi * p.f_min_hz * p.duration_s / ratio * (std::exp(ratio * t[k] / p.duration_s) - 1.0);
+      u[k] = std::sin(phase);
+    }
+  } else {
+    // Log-spaced lines with uniform random phases: an amplitude spread close to Gaussian,
+    // so the voltage crosses both dead-zone edges at every level.
+    std::mt19937_64 rng(p.seed);
+    std::uniform_real_distribution<double> phase(0.0, kTwoPi);
+    std::vector<double> f(static_cast<std::size_t>(p.lines)), ph(f.size());
+    for (std::size_t i = 0; i < f.size(); ++i) {
+      const double s = f.size() == 1 ? 0.0 : static_cast<double>(i) / static_cast<double>(f.size() - 1);
+      f[i] = p.f_min_hz * std::pow(p.f_max_hz / p.f_min_hz, s);
+      ph[i] = phase(rng);
+    }
+    for (std::size_t k = 0; k < n; ++k) {
+      double sum = 0.0;
+      for (std::size_t i = 0; i < f.size(); ++i) sum += std::sin(kTwoPi * f[i] * t[k] + ph[i]);
+      u[k] = sum;
+    }
+  }
+  double peak = 0.0;
+  for (const double v : u) peak = std::max(peak, std::abs(v));
+  const double scale = peak > 0.0 ? p.amplitude_V / peak : 0.0;
+  std::vector<VoltageSample> out(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    double fade = 1.0;
+    if (p.fade_s > 0.0) {
+      const double edge = std::min(t[k], p.duration_s - t[k]) / p.fade_s;
+      if (edge < 1.0) fade = 0.5 * (1.0 - std::cos(std::numbers::pi * std::max(edge, 0.0)));
+    }
+    out[k] = VoltageSample{t[k], std::clamp(scale * fade * u[k], -p.u_max_V, p.u_max_V)};
+  }
+  return out;
+}
+
+}  // namespace ehagp

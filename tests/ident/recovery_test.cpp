@@ -1,0 +1,99 @@
+// A synthetic experiment of a known plant (not the paper's: beta_e, M, Ps, the
+// valve gains and the dead zone changed by up to 30%), recorded through a
+// 2 um / 1 um sensor inside the weak position hold, is identified back: input
+// gains within 2%, hydraulic natural frequency within 1%, dead-zone edges
+// within 0.05 V (issue 13). The truth comes from derived_quantities() of the
+// simulated plant, never from the identification code.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+#include <vector>
+
+#include "ehagp/ident/excitation.hpp"
+#include "ehagp/ident/experiment.hpp"
+#include "ehagp/ident/linear_estimate.hpp"
+#include "ehagp/ident/output_error_fit.hpp"
+#include "ehagp/plant/eha_plant.hpp"
+
+namespace ehagp {
+namespace {
+
+class VectorSource final : public VoltageSource {
+ public:
+  explicit VectorSource(std::vector<VoltageSample> s) : s_(std::move(s)) {}
+  bool next(VoltageSample& out) override {
+    if (i_ >= s_.size()) return false;
+    out = s_[i_++];
+    return true;
+  }
+
+ private:
+  std::vector<VoltageSample> s_;
+  std::size_t i_ = 0;
+};
+
+Experiment record(const EhaParams& truth, double u_offset = 0.0) {
+  ExcitationParams ex;
+  ex.duration_s = 30.0;
+  ex.rate_hz = 1000.0;
+  std::vector<VoltageSample> u = excitation(ex);
+  for (auto& s : u) s.u += u_offset;
+  VectorSource src(u);
+  SimulationParams sim;
+  sim.sim_rate_hz = 1000.0;
+  OpenLoopOptions opt;
+  opt.sensor.quantization_m = 2e-6;
+  opt.sensor.noise_std_m = 1e-6;
+  opt.sensor.seed = 11;
+  opt.hold_gain_V_m = 60.0;
+  Experiment e;
+  replay_open_loop(EhaPlant(truth), sim, src, [&](const OpenLoopRow& r) {
+    e.t.push_back(r.t);
+    e.u.push_back(r.u);
+    e.y.push_back(r.y);
+  }, nullptr, opt);
+  return e;
+}
+
+TEST(Identification, RecoversAChangedPlant) {
+  EhaParams truth;
+  truth.bulk_modulus_Pa *= 1.25;
+  truth.load_mass_kg *= 0.8;
+  truth.supply_pressure_Pa *= 1.2;
+  truth.valve_gain_left_m_V *= 0.75;
+  truth.valve_gain_right_m_V *= 1.15;
+  truth.deadzone_left_V = -0.85;
+  truth.deadzone_right_V = 1.1;
+  const Experiment e = record(truth);
+  check_identifiable(e, "synthetic");
+  const auto est = static_cast<std::size_t>(0.7 * static_cast<double>(e.rows()));
+  const IdentifiedModel initial = linear_estimate(e, est);
+  KnownParams known;
+  known.load_mass_kg = truth.load_mass_kg;
+  known.supply_pressure_Pa = truth.supply_pressure_Pa;
+  const OutputErrorFit fit = output_error_fit(e, est, initial, known);
+
+  const DerivedQuantities q = derived_quantities(truth);
+  EXPECT_NEAR(fit.model.b_left, q.b_at_rest_left, 0.02 * q.b_at_rest_left);
+  EXPECT_NEAR(fit.model.b_right, q.b_at_rest_right, 0.02 * q.b_at_rest_right);
+  EXPECT_NEAR(fit.omega_h_hz, q.omega_h_hz, 0.01 * q.omega_h_hz);
+  EXPECT_NEAR(fit.model.deadzone_left_V, truth.deadzone_left_V, 0.05);
+  EXPECT_NEAR(fit.model.deadzone_right_V, truth.deadzone_right_V, 0.05);
+  EXPECT_LT(fit.validation.nrmse, 0.05);
+  for (const double ci : fit.ci95) EXPECT_TRUE(std::isfinite(ci) && ci > 0.0);
+}
+
+TEST(Identification, RejectsALogWithoutExcitation) {
+  Experiment e;
+  for (int k = 0; k < 20000; ++k) {
+    e.t.push_back(1e-3 * k);
+    e.u.push_back(0.3);  // inside the dead zone: the rod never moves
+    e.y.push_back(0.0);
+  }
+  EXPECT_THROW(check_identifiable(e, "flat"), IdentificationError);
+}
+
+}  // namespace
+}  // namespace ehagp
