@@ -13,7 +13,8 @@
 namespace ehagp {
 namespace {
 
-constexpr int kParams = 6;
+constexpr int kParams = 7;     // the six of kFittedNames and the initial position
+constexpr double kX0Unit_m = 1e-6;  // the initial position's parameter is in um from the first y
 constexpr double kMaxStep_s = 0.5e-3;
 
 // Fitted parameters relative to the initial estimate (gains and coefficients) or in volts (edges),
@@ -23,12 +24,12 @@ IdentifiedModel model_of(const double* p, const IdentifiedModel& scale) {
 }
 
 // Simulates rows [0, rows) into x_out; false when the model or the run is not finite.
-bool simulate_rows(const EhaParams& params, const Experiment& e, std::size_t rows, double* x_out) {
+bool simulate_rows(const EhaParams& params, const Experiment& e, double x0, std::size_t rows, double* x_out) {
   const EhaPlant plant(params);
   const double dt = e.sample_interval();
   const int sub = std::max(1, static_cast<int>(std::ceil(dt / kMaxStep_s - 1e-9)));
   const double h = dt / sub;
-  State x(e.y[0], 0.0, 0.0);
+  State x(x0, 0.0, 0.0);
   for (std::size_t k = 0; k < rows; ++k) {
     x_out[k] = x[0];
     const double u = e.u[k];
@@ -53,7 +54,7 @@ class PositionError {
     } catch (const std::invalid_argument&) {
       return false;
     }
-    if (!simulate_rows(plant, e_, rows_, residuals)) return false;
+    if (!simulate_rows(plant, e_, e_.y[0] + kX0Unit_m * p[0][6], rows_, residuals)) return false;
     for (std::size_t k = 0; k < rows_; ++k) residuals[k] = e_.y[k] - residuals[k];
     return true;
   }
@@ -67,9 +68,9 @@ class PositionError {
 
 }  // namespace
 
-std::vector<double> simulate_experiment(const EhaParams& plant, const Experiment& e) {
+std::vector<double> simulate_experiment(const EhaParams& plant, const Experiment& e, double x0) {
   std::vector<double> x(e.rows(), std::numeric_limits<double>::quiet_NaN());
-  simulate_rows(plant, e, e.rows(), x.data());
+  simulate_rows(plant, e, x0, e.rows(), x.data());
   return x;
 }
 
@@ -102,7 +103,7 @@ OutputErrorFit output_error_fit(const Experiment& e, std::size_t estimation_rows
   if (estimation_rows < 2 * kParams || estimation_rows > e.rows()) {
     throw IdentificationError("the estimation part of the log has too few rows for the output-error fit");
   }
-  std::array<double, kParams> p{1.0, 1.0, 1.0, 1.0, initial.deadzone_left_V, initial.deadzone_right_V};
+  std::array<double, kParams> p{1.0, 1.0, 1.0, 1.0, initial.deadzone_left_V, initial.deadzone_right_V, 0.0};
   {
     std::vector<double> r(estimation_rows);
     const double* blocks[] = {p.data()};
@@ -121,7 +122,7 @@ OutputErrorFit output_error_fit(const Experiment& e, std::size_t estimation_rows
     problem.SetParameterLowerBound(p.data(), i, 0.2);  // within a factor of 5 of the linear estimate
     problem.SetParameterUpperBound(p.data(), i, 5.0);
   }
-  for (int i = 4; i < 6; ++i) {
+  for (int i = 4; i < 6; ++i) {  // the edges; the initial position (i = 6) is free
     problem.SetParameterLowerBound(p.data(), i, p[static_cast<std::size_t>(i)] - 1.0);  // within 1 V
     problem.SetParameterUpperBound(p.data(), i, p[static_cast<std::size_t>(i)] + 1.0);
   }
@@ -159,8 +160,8 @@ OutputErrorFit output_error_fit(const Experiment& e, std::size_t estimation_rows
   OutputErrorFit fit;
   fit.model = model_of(p.data(), initial);
   fit.plant = plant_from_identified(fit.model, known);
-  const std::array<double, kParams> scale{initial.a1, initial.a2, initial.b_left, initial.b_right, 1.0, 1.0};
-  for (int i = 0; i < kParams; ++i) {
+  const std::array<double, 6> scale{initial.a1, initial.a2, initial.b_left, initial.b_right, 1.0, 1.0};
+  for (int i = 0; i < 6; ++i) {
     fit.ci95[static_cast<std::size_t>(i)] = 1.959964 * scale[static_cast<std::size_t>(i)] * std::sqrt(s2 * cov_p(i, i));
   }
   fit.omega_h_hz = std::sqrt(fit.model.a1) / (2.0 * std::numbers::pi);
@@ -168,7 +169,8 @@ OutputErrorFit output_error_fit(const Experiment& e, std::size_t estimation_rows
   fit.residual_std_m = std::sqrt(s2);
   fit.estimation_rows = estimation_rows;
   fit.iterations = static_cast<int>(summary.iterations.size());
-  fit.y_sim = simulate_experiment(fit.plant, e);
+  fit.x0_m = e.y[0] + kX0Unit_m * p[6];
+  fit.y_sim = simulate_experiment(fit.plant, e, fit.x0_m);
   fit.estimation = fit_quality(e.y, fit.y_sim, 0, estimation_rows);
   fit.validation = fit_quality(e.y, fit.y_sim, estimation_rows, e.rows());
   return fit;

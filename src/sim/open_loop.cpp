@@ -1,6 +1,7 @@
 #include "ehagp/sim/open_loop.hpp"
 
 #include <cmath>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 
@@ -82,8 +83,11 @@ OpenLoopSummary replay_open_loop(const EhaPlant& plant, const SimulationParams& 
       break;
     }
     const double t_step_end = t0 + static_cast<double>(j) * h;
-    // Take in every change point before the end of this step (reading ahead as needed).
-    while (has_next && next.t < t_step_end + 1e-12 * h) {
+    // Take in every change point before the end of this step (reading ahead as needed). A change
+    // point on the grid end is taken in too, also when the text of its time rounds a few ulps
+    // past t0 + j h (8.0045 s vs 16009 x 5e-4 s): else its row would show the old u.
+    const double on_grid = 1e-12 * h + 8.0 * std::numeric_limits<double>::epsilon() * std::abs(t_step_end);
+    while (has_next && next.t < t_step_end + on_grid) {
       if (next.t > t) {
         stepper.advance(x, t, next.t - t, applied(), diag);
         t = next.t;
