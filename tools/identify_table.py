@@ -26,6 +26,8 @@ PLANTS = {
 SIM = ["--set", "simulation.sim_rate_hz=2000", "--set", "sensor.quantization_m=2e-6",
        "--set", "sensor.noise_std_m=1e-6"]
 HOLD = ["--hold-gain", "60"]
+SYMBOL = {"bulk_modulus_Pa": "βe", "load_mass_kg": "M", "supply_pressure_Pa": "Ps", "valve_gain_left_m_V": "kl",
+          "valve_gain_right_m_V": "kr", "deadzone_left_V": "δl", "deadzone_right_V": "δr"}
 
 
 def run(argv):
@@ -41,9 +43,9 @@ def main(argv):
     u_csv = os.path.join(work, "U.csv")
     run([ehagp, "excite", "--out", u_csv, "--duration", "60", "--rate", "1000", "--seed", "1"])
     defaults = tomllib.loads(run([ehagp, "config", "--dump"]))["plant"]
-    print("| plant | changes | b_left err | b_right err | omega_h err | delta_l err (V) | delta_r err (V) "
+    print("| plant | changes | known | b_left err | b_right err | omega_h err | delta_l err (V) | delta_r err (V) "
           "| validation NRMSE | VAF (%) |")
-    print("|---|---|---:|---:|---:|---:|---:|---:|---:|")
+    print("|---|---|---|---:|---:|---:|---:|---:|---:|---:|")
     for name, factors in PLANTS.items():
         sets = []
         for key, f in factors.items():
@@ -53,18 +55,21 @@ def main(argv):
         run([ehagp, "simulate", "--input", u_csv, "--out", x_csv] + SIM + sets + HOLD)
         mass = defaults["load_mass_kg"] * factors.get("load_mass_kg", 1.0)
         ps = defaults["supply_pressure_Pa"] * factors.get("supply_pressure_Pa", 1.0)
-        out = os.path.join(work, f"plant_{name}.toml")
-        run([ehagp, "identify", x_csv, "--out", out, "--known", f"M={mass!r},P_s={ps!r}"])
-        with open(out, "rb") as f:
-            ident = tomllib.load(f)["identified"]
         dl = defaults["deadzone_left_V"] * factors.get("deadzone_left_V", 1.0)
         dr = defaults["deadzone_right_V"] * factors.get("deadzone_right_V", 1.0)
-        changes = ", ".join(f"{k.split('_')[0]} x{v}" for k, v in factors.items()) or "none"
-        rel = lambda a, b: f"{100.0 * (a - b) / b:+.2f}%"  # noqa: E731
-        print(f"| {name} | {changes} | {rel(ident['b_left'], truth['b_at_rest_left'])} "
-              f"| {rel(ident['b_right'], truth['b_at_rest_right'])} | {rel(ident['omega_h_hz'], truth['omega_h_hz'])} "
-              f"| {ident['deadzone_left_V'] - dl:+.3f} | {ident['deadzone_right_V'] - dr:+.3f} "
-              f"| {ident['nrmse']:.4f} | {ident['vaf_percent']:.3f} |")
+        changes = ", ".join(f"{SYMBOL[k]} ×{v}" for k, v in factors.items()) or "none"
+        for known in ([f"M={mass!r},P_s={ps!r}"], []):
+            out = os.path.join(work, f"plant_{name}{'_known' if known else ''}.toml")
+            run([ehagp, "identify", x_csv, "--out", out] + (["--known"] + known if known else []))
+            with open(out, "rb") as f:
+                ident = tomllib.load(f)["identified"]
+            rel = lambda a, b: f"{100.0 * (a - b) / b:+.3f}%"  # noqa: E731
+            print(f"| {name} | {changes} | {'M, Ps' if known else 'none'} "
+                  f"| {rel(ident['b_left'], truth['b_at_rest_left'])} "
+                  f"| {rel(ident['b_right'], truth['b_at_rest_right'])} "
+                  f"| {rel(ident['omega_h_hz'], truth['omega_h_hz'])} "
+                  f"| {ident['deadzone_left_V'] - dl:+.4f} | {ident['deadzone_right_V'] - dr:+.4f} "
+                  f"| {ident['nrmse']:.4f} | {ident['vaf_percent']:.3f} |")
     return 0
 
 

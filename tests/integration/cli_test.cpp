@@ -442,4 +442,36 @@ TEST_F(CliTest, SigintDuringALongSimulateExits130AndKeepsTheRowsDone) {
       << slurp(err);
 }
 
+// ---------------------------------------------------------------------------
+// excite, identify (issue 13)
+
+TEST_F(CliTest, ExciteWritesTheVoltageSimulateTakes) {
+  const CliResult r = run("excite --out u.csv --kind chirp --duration 2 --rate 100 --f-max 20 --amplitude 2");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto lines = lines_of(slurp(work_ / "u.csv"));
+  ASSERT_EQ(lines.size(), 1U + 201U);
+  EXPECT_EQ(lines[0], "t,u");
+  for (std::size_t j = 1; j < lines.size(); ++j) EXPECT_LE(std::abs(std::stod(split(lines[j])[1])), 2.0);
+  const CliResult s = run("simulate --input u.csv --out x.csv --hold-gain 60");
+  EXPECT_EQ(s.code, 0) << s.err;
+  EXPECT_EQ(run("excite --out u.csv --f-max 400").code, 2);  // above Nyquist of the default 500 Hz
+}
+
+TEST_F(CliTest, IdentifyRejectsLogsThatCannotIdentify) {
+  std::string flat = "t,u,y\n";
+  for (int k = 0; k < 5000; ++k) flat += std::to_string(0.002 * k) + ",0.3,0\n";
+  write("flat.csv", flat);
+  CliResult r = run("identify flat.csv --out plant.toml");
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_NE(r.err.find("no excitation"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(work_ / "plant.toml"));
+  write("short.csv", "t,u,y\n0,1,0\n0.01,2,0.001\n");
+  r = run("identify short.csv --out plant.toml");
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_NE(r.err.find("too short"), std::string::npos) << r.err;
+  r = run("identify flat.csv --out plant.toml --known mass=3");
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_NE(r.err.find("allowed are A_p"), std::string::npos) << r.err;
+}
+
 }  // namespace

@@ -224,5 +224,16 @@ TEST(ClosedLoop, LiteralPaperScenarioIsReportedAsUnstable) {
   EXPECT_LT(mtg.max_abs_u_V, 100.0);
 }
 
+// Issue 13: the sensor realism and the spool lag are off in every built-in
+// scenario, so their runs are the third-order plant seen by an ideal-delay sensor.
+TEST(ClosedLoop, BuiltInScenariosHaveTheRealismOptionsOff) {
+  for (const std::string& name : builtin_scenario_names()) {
+    const Scenario s = builtin_scenario(name);
+    EXPECT_EQ(s.sensor.delay_ticks, 0) << name;
+    EXPECT_EQ(s.sensor.nonlinearity_amplitude_m, 0.0) << name;
+    EXPECT_EQ(s.plant.valve_bandwidth_hz, 0.0) << name;
+  }
+}
+
 }  // namespace
 }  // namespace ehagp
