@@ -16,23 +16,12 @@
 #include "ehagp/ident/linear_estimate.hpp"
 #include "ehagp/ident/output_error_fit.hpp"
 #include "ehagp/plant/eha_plant.hpp"
+#include "support/vector_source.hpp"
 
 namespace ehagp {
 namespace {
 
-class VectorSource final : public VoltageSource {
- public:
-  explicit VectorSource(std::vector<VoltageSample> s) : s_(std::move(s)) {}
-  bool next(VoltageSample& out) override {
-    if (i_ >= s_.size()) return false;
-    out = s_[i_++];
-    return true;
-  }
-
- private:
-  std::vector<VoltageSample> s_;
-  std::size_t i_ = 0;
-};
+using test::VectorSource;
 
 Experiment record(const EhaParams& truth, double u_offset = 0.0) {
   ExcitationParams ex;

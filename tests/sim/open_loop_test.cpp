@@ -12,23 +12,12 @@
 
 #include "ehagp/plant/eha_plant.hpp"
 #include "ehagp/sim/open_loop.hpp"
+#include "support/vector_source.hpp"
 
 namespace ehagp {
 namespace {
 
-class VectorSource final : public VoltageSource {
- public:
-  explicit VectorSource(std::vector<VoltageSample> samples) : samples_(std::move(samples)) {}
-  bool next(VoltageSample& out) override {
-    if (i_ >= samples_.size()) return false;
-    out = samples_[i_++];
-    return true;
-  }
-
- private:
-  std::vector<VoltageSample> samples_;
-  std::size_t i_ = 0;
-};
+using test::VectorSource;
 
 // Classic RK4, written here rather than taken from integrate/rk4.hpp.
 State rk4(const EhaPlant& plant, const State& x, double u, double h) {

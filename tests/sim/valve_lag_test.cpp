@@ -31,11 +31,17 @@ class ConstantSource final : public VoltageSource {
   int i_ = 0;
 };
 
+// The paper's plant with a 200 Hz spool lag.
+EhaParams lagged_plant() {
+  EhaParams p;
+  p.valve_bandwidth_hz = 200.0;
+  return p;
+}
+
 TEST(ValveLag, IsOffByDefault) { EXPECT_EQ(EhaParams{}.valve_bandwidth_hz, 0.0); }
 
 TEST(ValveLag, SpoolFollowsTheFirstOrderLagInClosedForm) {
-  EhaParams p;
-  p.valve_bandwidth_hz = 200.0;
+  const EhaParams p = lagged_plant();
   const EhaPlant plant(p);
   SimulationParams sim;
   sim.sim_rate_hz = 20000.0;
@@ -54,8 +60,7 @@ TEST(ValveLag, SpoolFollowsTheFirstOrderLagInClosedForm) {
 }
 
 TEST(ValveLag, Rk4AgreesWithCvode) {
-  EhaParams p;
-  p.valve_bandwidth_hz = 200.0;
+  const EhaParams p = lagged_plant();
   const EhaPlant plant(p);
   SimulationParams rk4;
   rk4.sim_rate_hz = 20000.0;
@@ -81,8 +86,7 @@ TEST(ValveLag, Rk4AgreesWithCvode) {
 }
 
 TEST(ValveLag, TooCoarseRk4StepIsRejected) {
-  EhaParams p;
-  p.valve_bandwidth_hz = 200.0;
+  const EhaParams p = lagged_plant();
   const EhaPlant plant(p);
   const SimulationParams sim;  // 500 Hz: 2 pi 200 / 500 = 2.5
   EXPECT_THROW(PlantStepper(plant, sim), std::invalid_argument);
