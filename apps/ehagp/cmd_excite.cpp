@@ -19,7 +19,7 @@ struct ExciteOptions {
 };
 
 int excite(ExciteOptions o) {
-  o.params.kind = parse_excitation_kind(o.kind);
+  o.params.kind = parse_mode<ExcitationKind>("--kind", o.kind);
   if (!(o.stroke_m > 0.0)) throw std::invalid_argument("--stroke must be > 0 m");
   const std::vector<VoltageSample> u = excitation(o.params);
   AtomicFile out(o.out);
@@ -41,7 +41,7 @@ void add_excite_command(CLI::App& app, Action& action) {
   ExcitationParams& p = opts->params;
   CLI::App* cmd = app.add_subcommand("excite", "write the voltage of an identification experiment (t,u CSV)");
   cmd->add_option("--out", opts->out, "CSV to write: t,u (s, V)")->required();
-  cmd->add_option("--kind", opts->kind, "chirp (log sweep) | multisine (random phases, log-spaced lines)")
+  cmd->add_option("--kind", opts->kind, mode_list<ExcitationKind>() + ": log sweep, or random-phase log-spaced lines")
       ->capture_default_str();
   cmd->add_option("--amplitude", p.amplitude_V, "peak voltage, V (beyond the dead zone)")->capture_default_str();
   cmd->add_option("--f-min", p.f_min_hz, "lowest frequency, Hz")->capture_default_str();

@@ -1,6 +1,7 @@
 #include "ehagp/ident/excitation.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numbers>
 #include <random>
@@ -19,13 +20,14 @@ namespace {
 
 constexpr double kTwoPi = 2.0 * std::numbers::pi;
 
+constexpr std::array<Named<ExcitationKind>, 2> kKindNames{{
+    {"chirp", ExcitationKind::kChirp},
+    {"multisine", ExcitationKind::kMultisine},
+}};
+
 }  // namespace
 
-ExcitationKind parse_excitation_kind(const std::string& name) {
-  if (name == "chirp") return ExcitationKind::kChirp;
-  if (name == "multisine") return ExcitationKind::kMultisine;
-  throw std::invalid_argument("--kind = \"" + name + "\" is not allowed: it must be one of chirp, multisine");
-}
+std::span<const Named<ExcitationKind>> mode_names(ExcitationKind) noexcept { return kKindNames; }
 
 void ExcitationParams::validate() const {
   if (!(amplitude_V > 0.0 && std::isfinite(amplitude_V))) reject("--amplitude", amplitude_V, "it must be > 0 V");

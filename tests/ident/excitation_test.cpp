@@ -80,7 +80,8 @@ TEST(Excitation, RejectsBadOptions) {
   p = {};
   p.amplitude_V = 0.0;
   EXPECT_THROW(excitation(p), std::invalid_argument);
-  EXPECT_THROW(parse_excitation_kind("square"), std::invalid_argument);
+  EXPECT_THROW(parse_mode<ExcitationKind>("--kind", "square"), std::invalid_argument);
+  EXPECT_EQ(parse_mode<ExcitationKind>("--kind", "chirp"), ExcitationKind::kChirp);
 }
 
 }  // namespace

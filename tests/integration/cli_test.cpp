@@ -474,4 +474,25 @@ TEST_F(CliTest, IdentifyRejectsLogsThatCannotIdentify) {
   EXPECT_NE(r.err.find("allowed are A_p"), std::string::npos) << r.err;
 }
 
+// The whole path of docs/identify.md, short: the identified plant loads as a
+// scenario and its gain at rest is the true plant's (from `params`) within 2%.
+TEST_F(CliTest, ExciteSimulateIdentifySimulate) {
+  ASSERT_EQ(run("excite --out u.csv --duration 20 --rate 500 --f-max 100").code, 0);
+  const CliResult s = run("simulate --input u.csv --out x.csv --hold-gain 60 --set simulation.sim_rate_hz=1000 "
+                          "--set sensor.quantization_m=2e-6 --set sensor.noise_std_m=1e-6");
+  ASSERT_EQ(s.code, 0) << s.err;
+  const CliResult id = run("identify x.csv --out plant.toml");
+  ASSERT_EQ(id.code, 0) << id.err;
+  EXPECT_NE(id.out.find("validation NRMSE"), std::string::npos) << id.out;
+  EXPECT_EQ(run("simulate --config plant.toml --input u.csv --out x2.csv --hold-gain 60").code, 0);
+  const auto b_left = [](const std::string& json) {
+    const std::size_t at = json.find("\"b_at_rest_left\": ");
+    return at == std::string::npos ? 0.0 : std::stod(json.substr(at + 18));
+  };
+  const CliResult truth = run("params --json");
+  const CliResult identified = run("params --json --config plant.toml");
+  ASSERT_EQ(identified.code, 0) << identified.err;
+  EXPECT_NEAR(b_left(identified.out), b_left(truth.out), 0.02 * b_left(truth.out)) << identified.out;
+}
+
 }  // namespace

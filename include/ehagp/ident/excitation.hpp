@@ -7,17 +7,20 @@
 // (docs/identify.md), as a rig runs it inside its position loop.
 
 #include <cstdint>
-#include <string>
+#include <span>
 #include <vector>
 
+#include "ehagp/common/name_table.hpp"
 #include "ehagp/sim/open_loop.hpp"
 
 namespace ehagp {
 
-enum class ExcitationKind { kChirp, kMultisine };
-
-// "chirp" | "multisine"; throws std::invalid_argument naming the allowed ones.
-ExcitationKind parse_excitation_kind(const std::string& name);
+// excite --kind.
+enum class ExcitationKind {
+  kChirp,      // "chirp": logarithmic sweep f_min -> f_max
+  kMultisine,  // "multisine": log-spaced lines with random phases
+};
+std::span<const Named<ExcitationKind>> mode_names(ExcitationKind) noexcept;
 
 struct ExcitationParams {
   ExcitationKind kind = ExcitationKind::kMultisine;
