@@ -100,7 +100,7 @@ FitQuality fit_quality(const std::vector<double>& y, const std::vector<double>& 
 
 OutputErrorFit output_error_fit(const Experiment& e, std::size_t estimation_rows, const IdentifiedModel& initial,
                                 const KnownParams& known) {
-  if (estimation_rows < 2 * kParams || estimation_rows > e.rows()) {
+  if (estimation_rows < std::size_t{2} * kParams || estimation_rows > e.rows()) {
     throw IdentificationError("the estimation part of the log has too few rows for the output-error fit");
   }
   std::array<double, kParams> p{1.0, 1.0, 1.0, 1.0, initial.deadzone_left_V, initial.deadzone_right_V, 0.0};
