@@ -10,13 +10,14 @@
 #   scenario    scenario
 #   io          io                              tomlplusplus
 #   sweep       sweep
+#   ident       ident (identification)          Ceres
 #   ehagp       ehagp (everything), cli (the ehagp program)
 
 include(CMakePackageConfigHelpers)
 
 set(EHAGP_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/ehagp)
 set(EHAGP_INSTALL_DATADIR ${CMAKE_INSTALL_DATADIR}/ehagp)
-set(ehagp_package_components control sim scenario io sweep ehagp)
+set(ehagp_package_components control sim scenario io sweep ident ehagp)
 
 # The component of a piece (the table above).
 function(ehagp_component_of piece out)
