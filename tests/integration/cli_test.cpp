@@ -200,12 +200,13 @@ TEST_F(CliTest, SimulateWritesOneRowPerPlantStep) {
   EXPECT_FALSE(fs::exists(work_ / "x.csv.partial"));
   const auto lines = lines_of(slurp(work_ / "x.csv"));
   ASSERT_FALSE(lines.empty());
-  EXPECT_EQ(lines[0], "t,x,xdot,xddot,u,PL,xv");
+  EXPECT_EQ(lines[0], "t,x,xdot,xddot,u,PL,xv,y");
   // 500 Hz from t = 0 to the last sample's t = 0.05 s, both ends: 26 rows.
   ASSERT_EQ(lines.size(), 1U + 26U);
   for (std::size_t j = 1; j < lines.size(); ++j) {
     const auto cells = split(lines[j]);
-    ASSERT_EQ(cells.size(), 7U) << lines[j];
+    ASSERT_EQ(cells.size(), 8U) << lines[j];
+    EXPECT_EQ(cells[7], cells[1]) << "the default sensor is ideal: y = x; " << lines[j];
     const double t = std::stod(cells[0]);
     EXPECT_NEAR(t, 0.002 * static_cast<double>(j - 1), 1e-12) << lines[j];
     const double u = std::stod(cells[4]);
@@ -439,6 +440,59 @@ TEST_F(CliTest, SigintDuringALongSimulateExits130AndKeepsTheRowsDone) {
   EXPECT_GE(rows, 1U);
   EXPECT_NE(slurp(err).find("interrupted; wrote " + std::to_string(rows) + " rows"), std::string::npos)
       << slurp(err);
+}
+
+// ---------------------------------------------------------------------------
+// excite, identify (issue 13)
+
+TEST_F(CliTest, ExciteWritesTheVoltageSimulateTakes) {
+  const CliResult r = run("excite --out u.csv --kind chirp --duration 2 --rate 100 --f-max 20 --amplitude 2");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto lines = lines_of(slurp(work_ / "u.csv"));
+  ASSERT_EQ(lines.size(), 1U + 201U);
+  EXPECT_EQ(lines[0], "t,u");
+  for (std::size_t j = 1; j < lines.size(); ++j) EXPECT_LE(std::abs(std::stod(split(lines[j])[1])), 2.0);
+  const CliResult s = run("simulate --input u.csv --out x.csv --hold-gain 60");
+  EXPECT_EQ(s.code, 0) << s.err;
+  EXPECT_EQ(run("excite --out u.csv --f-max 400").code, 2);  // above Nyquist of the default 500 Hz
+}
+
+TEST_F(CliTest, IdentifyRejectsLogsThatCannotIdentify) {
+  std::string flat = "t,u,y\n";
+  for (int k = 0; k < 5000; ++k) flat += std::to_string(0.002 * k) + ",0.3,0\n";
+  write("flat.csv", flat);
+  CliResult r = run("identify flat.csv --out plant.toml");
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_NE(r.err.find("no excitation"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(work_ / "plant.toml"));
+  write("short.csv", "t,u,y\n0,1,0\n0.01,2,0.001\n");
+  r = run("identify short.csv --out plant.toml");
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_NE(r.err.find("too short"), std::string::npos) << r.err;
+  r = run("identify flat.csv --out plant.toml --known mass=3");
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_NE(r.err.find("allowed are A_p"), std::string::npos) << r.err;
+}
+
+// The whole path of docs/identify.md, short: the identified plant loads as a
+// scenario and its gain at rest is the true plant's (from `params`) within 2%.
+TEST_F(CliTest, ExciteSimulateIdentifySimulate) {
+  ASSERT_EQ(run("excite --out u.csv --duration 20 --rate 500 --f-max 100").code, 0);
+  const CliResult s = run("simulate --input u.csv --out x.csv --hold-gain 60 --set simulation.sim_rate_hz=1000 "
+                          "--set sensor.quantization_m=2e-6 --set sensor.noise_std_m=1e-6");
+  ASSERT_EQ(s.code, 0) << s.err;
+  const CliResult id = run("identify x.csv --out plant.toml");
+  ASSERT_EQ(id.code, 0) << id.err;
+  EXPECT_NE(id.out.find("validation NRMSE"), std::string::npos) << id.out;
+  EXPECT_EQ(run("simulate --config plant.toml --input u.csv --out x2.csv --hold-gain 60").code, 0);
+  const auto b_left = [](const std::string& json) {
+    const std::size_t at = json.find("\"b_at_rest_left\": ");
+    return at == std::string::npos ? 0.0 : std::stod(json.substr(at + 18));
+  };
+  const CliResult truth = run("params --json");
+  const CliResult identified = run("params --json --config plant.toml");
+  ASSERT_EQ(identified.code, 0) << identified.err;
+  EXPECT_NEAR(b_left(identified.out), b_left(truth.out), 0.02 * b_left(truth.out)) << identified.out;
 }
 
 }  // namespace
