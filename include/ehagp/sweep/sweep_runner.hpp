@@ -1,5 +1,5 @@
 #pragma once
-// Runs a sweep on a pool of threads into DIR: each finished run is appended
+// Runs a sweep on a pool of threads into DIR (the files: sweep_journal.hpp): each finished run is appended
 // to DIR/runs.csv and flushed at once (an interruption keeps every finished
 // row), runs already in DIR/runs.csv are skipped, and at the end runs.csv is
 // rewritten sorted by run index and DIR/summary.json written, both atomically.

@@ -1,0 +1,89 @@
+#include "ehagp/sweep/sweep_journal.hpp"
+
+#include <filesystem>
+#include <set>
+#include <stdexcept>
+
+#include "ehagp/io/atomic_file.hpp"
+#include "ehagp/io/run_output.hpp"
+#include "ehagp/scenario/run_scenario.hpp"
+#include "ehagp/sweep/csv.hpp"
+#include "ehagp/sweep/resume.hpp"
+
+namespace ehagp {
+
+namespace fs = std::filesystem;
+
+std::vector<std::string> run_planned(const SweepSpec& spec, const PlannedRun& run, const std::string& keep_logs_dir,
+                                     const std::atomic<bool>* stop) {
+  const std::size_t metric_count = metric_columns().size();
+  Metrics metrics;
+  try {
+    const Scenario scenario = scenario_for(spec, run);
+    if (keep_logs_dir.empty()) {
+      metrics = stream_scenario(scenario, nullptr, stop);
+    } else {
+      const fs::path dir = fs::path(keep_logs_dir) / "runs" / run.id;
+      scenario.validate();
+      fs::create_directories(dir);
+      {
+        LogCsvWriter log((dir / "log.csv").string());  // removed again if the run is cut short
+        metrics = stream_scenario(scenario, &log, stop);
+        if (!metrics.interrupted) {
+          log.commit();
+          write_metrics_json((dir / "metrics.json").string(), metrics);
+        }
+      }
+      std::error_code ignored;
+      if (metrics.interrupted) fs::remove(dir, ignored);  // the folder was created for this run only
+    }
+  } catch (const std::exception& e) {
+    return failed_row(run, e.what(), metric_count);
+  }
+  if (metrics.interrupted) return {};
+  return run_row(run, metrics);
+}
+
+SweepJournal::SweepJournal(const SweepSpec& spec, std::vector<PlannedRun> plan, const std::string& out_dir)
+    : plan_(std::move(plan)),
+      csv_path_((fs::path(out_dir) / "runs.csv").string()),
+      summary_path_((fs::path(out_dir) / "summary.json").string()) {
+  fs::create_directories(out_dir);
+  table_.header = runs_header(spec);
+  if (fs::exists(csv_path_)) {
+    ResumedRuns resumed = resume_runs(csv_path_, table_.header, plan_);
+    table_.rows = std::move(resumed.rows);
+    dropped_torn_line_ = resumed.dropped_torn_line;
+  }
+  resumed_ = table_.rows.size();
+  table_.sort_by_index();
+  write_file_atomically(csv_path_, runs_csv_text(table_));
+
+  std::set<std::string> done;
+  const std::size_t id_col = table_.column("id");
+  for (const auto& row : table_.rows) done.insert(row[id_col]);
+  for (const PlannedRun& r : plan_) {
+    if (done.count(r.id) == 0) pending_.push_back(&r);
+  }
+  append_.open(csv_path_, std::ios::binary | std::ios::app);
+  if (!append_) throw std::runtime_error(csv_path_ + ": cannot open the file to append runs");
+}
+
+void SweepJournal::record(const std::vector<std::string>& row) {
+  append_ << csv_line(row);
+  append_.flush();
+  if (!append_) throw std::runtime_error(csv_path_ + ": writing a run failed (disk full?)");
+  table_.rows.push_back(row);
+  ++recorded_;
+}
+
+const RunsTable& SweepJournal::finish() {
+  append_.close();
+  table_.sort_by_index();
+  write_file_atomically(csv_path_, runs_csv_text(table_));
+  summary_ = summarize(table_);
+  write_file_atomically(summary_path_, summary_json(summary_));
+  return table_;
+}
+
+}  // namespace ehagp
