@@ -29,6 +29,21 @@ MergedRuns merge_runs(const std::vector<std::string>& csv_paths) {
     }
   }
   out.table.sort_by_index();
+  // Every index 0..n-1 once: the same index under two ids is two plans; a gap is a missing
+  // (or unfinished) shard. Without a gap the last shard could still be missing only if it
+  // held the highest indices alone, which a K/N split never does with more than N runs.
+  const std::size_t id_col = out.table.column("id");
+  for (std::size_t i = 0; i < out.table.rows.size(); ++i) {
+    const std::size_t index = std::stoull(out.table.rows[i][0]);
+    if (index < i) {
+      throw InputError("run " + std::to_string(index) + " has two ids (" + out.table.rows[i - 1][id_col] + ", " +
+                       out.table.rows[i][id_col] + "): the inputs are shards of different sweep plans (spec, seed or --set)");
+    }
+    if (index > i) {
+      throw InputError("run " + std::to_string(i) + " is in none of the inputs: a shard is missing or unfinished "
+                       "(rerun its `ehagp sweep --shard K/N` into the same folder to finish it, then merge every shard)");
+    }
+  }
   return out;
 }
 

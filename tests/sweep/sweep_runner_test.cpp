@@ -167,6 +167,32 @@ TEST(SweepRunner, MergeRefusesTablesOfDifferentSweeps) {
   EXPECT_THROW(merge_runs({(dir / "a" / "runs.csv").string(), (dir / "b" / "runs.csv").string()}), InputError);
 }
 
+TEST(SweepRunner, MergeRefusesAMissingShardAndShardsOfDifferentPlans) {
+  const auto dir = test::scratch_dir();
+  for (std::size_t k = 1; k <= 3; ++k) sweep_into(dir / ("s" + std::to_string(k)), 1, Shard{k, 3});
+  const auto csv = [&](const std::string& name) { return (dir / name / "runs.csv").string(); };
+  try {
+    merge_runs({csv("s1"), csv("s3")});
+    FAIL() << "no InputError for a missing shard";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("run 1 is in none of the inputs"), std::string::npos) << e.what();
+  }
+  // Shard 2 of a sweep with another seed: the same indices under other ids.
+  fs::create_directories(dir / "other");
+  std::string text = test::read_text(dir / "s2" / "runs.csv");
+  for (std::size_t at = text.find('\n'); at != std::string::npos; at = text.find('\n', at + 1)) {
+    const std::size_t id = text.find(',', at + 1);
+    if (id != std::string::npos && id + 1 < text.size()) text[id + 1] = text[id + 1] == 'f' ? '0' : 'f';
+  }
+  test::write_text(dir / "other" / "runs.csv", text);
+  try {
+    merge_runs({csv("s1"), csv("s2"), csv("s3"), csv("other")});
+    FAIL() << "no InputError for shards of two plans";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("different sweep plans"), std::string::npos) << e.what();
+  }
+}
+
 TEST(SweepRunner, InterruptionKeepsEveryFinishedRowAndResumes) {
   const auto dir = test::scratch_dir();
   std::atomic<bool> stop{false};

@@ -15,7 +15,8 @@ struct MergedRuns {
   std::size_t torn_lines = 0;   // inputs whose cut-short last line was dropped
 };
 
-// InputError when the inputs do not share one header (they are not one sweep).
+// InputError when the inputs do not share one header, or give one run index two
+// ids (they are not one sweep), or when a run index is missing (a shard is).
 MergedRuns merge_runs(const std::vector<std::string>& csv_paths);
 
 }  // namespace ehagp
