@@ -16,6 +16,7 @@
 #include "ehagp/io/atomic_file.hpp"
 #include "ehagp/io/errors.hpp"
 #include "ehagp/io/log_table.hpp"
+#include "ehagp/io/logged_training_set.hpp"
 #include "ehagp/common/number_format.hpp"
 
 namespace ehagp::cli {
@@ -78,39 +79,7 @@ std::vector<double> feature_scales(const FitGpOptions& o, const std::vector<GpFe
     }
     return o.scales;
   }
-  std::vector<double> scales;
-  for (Eigen::Index d = 0; d < pairs.features.cols(); ++d) {
-    const auto col = pairs.features.col(d).array();
-    const double std = std::sqrt((col - col.mean()).square().mean());
-    if (!(std > 0.0)) {
-      throw InputError(o.log + ": feature " + o.features[static_cast<std::size_t>(d)] +
-                       " is constant over the log: drop it from --features");
-    }
-    scales.push_back(1.0 / std);
-  }
-  return scales;
-}
-
-// At most max_points pairs, evenly spaced in time, scaled: the fitter's data set.
-// prior_shift = b_hat for the held-input prior mean (targets minus mu = -b_hat u[k-1]), else 0.
-GpTrainingSet training_set(const LoggedGpPairs& pairs, const std::vector<double>& scales, std::size_t max_points,
-                           double prior_shift, Eigen::VectorXd& d_true) {
-  const auto n = static_cast<std::size_t>(pairs.labels.size());
-  const std::size_t m = std::min(n, max_points);
-  GpTrainingSet data;
-  data.inputs.resize(static_cast<Eigen::Index>(m), pairs.features.cols());
-  data.targets.resize(static_cast<Eigen::Index>(m));
-  d_true.resize(static_cast<Eigen::Index>(m));
-  for (std::size_t i = 0; i < m; ++i) {
-    const auto src = static_cast<Eigen::Index>(i * n / m);
-    const auto dst = static_cast<Eigen::Index>(i);
-    for (Eigen::Index d = 0; d < pairs.features.cols(); ++d) {
-      data.inputs(dst, d) = scales[static_cast<std::size_t>(d)] * pairs.features(src, d);
-    }
-    data.targets(dst) = pairs.labels(src) + prior_shift * pairs.held_u(src);
-    d_true(dst) = pairs.d_true(src) + prior_shift * pairs.held_u(src);
-  }
-  return data;
+  return standardizing_scales(pairs, o.features, o.log);
 }
 
 struct Coverage {
@@ -222,7 +191,7 @@ int fit_gp(const FitGpOptions& o) {
   if (pairs.labels.size() < 2) throw InputError(o.log + ": only one complete pair: nothing to fit");
   const std::vector<double> scales = feature_scales(o, features, pairs);
   Eigen::VectorXd d_true;
-  const GpTrainingSet data = training_set(pairs, scales, o.max_points, held ? o.b_hat : 0.0, d_true);
+  const GpTrainingSet data = logged_training_set(pairs, scales, o.max_points, held ? o.b_hat : 0.0, d_true);
 
   GpFitOptions fit_options;
   fit_options.ard = !o.isotropic;
