@@ -19,15 +19,18 @@ LogCsvWriter::LogCsvWriter(const std::string& path) : file_(path) {
   file_.stream() << log_csv_header() << '\n';
 }
 
-void LogCsvWriter::on_tick(const TickRecord& r) {
+std::array<double, kLogValueColumns> log_row_values(const TickRecord& r) noexcept {
   const ControlOutput& c = r.control;
-  const double values[] = {r.t,          r.x[0],           r.x[1],          r.x[2],     c.x_hat[0],
-                           c.x_hat[1],   c.x_hat[2],       c.ref.position,  c.ref.velocity,
-                           c.ref.acceleration, c.ref.jerk, r.x[0] - c.ref.position, c.s, c.u,
-                           c.d_hat,      c.sigma_d,        r.d_true,        c.label,    c.kappa,
-                           c.phi};
+  return {r.t,          r.x[0],           r.x[1],          r.x[2],     c.x_hat[0],
+          c.x_hat[1],   c.x_hat[2],       c.ref.position,  c.ref.velocity,
+          c.ref.acceleration, c.ref.jerk, r.x[0] - c.ref.position, c.s, c.u,
+          c.d_hat,      c.sigma_d,        r.d_true,        c.label,    c.kappa,
+          c.phi};
+}
+
+void LogCsvWriter::on_tick(const TickRecord& r) {
   line_.clear();
-  for (const double v : values) {
+  for (const double v : log_row_values(r)) {
     // The label of the first tick does not exist yet: an empty cell, not "nan".
     if (std::isfinite(v)) line_ += shortest_double(v);
     line_ += ',';

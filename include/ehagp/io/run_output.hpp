@@ -2,6 +2,8 @@
 // The files of one run: DIR/log.csv (one row per controller tick, streamed
 // while the run goes) and DIR/metrics.json, each written atomically.
 
+#include <array>
+#include <cstddef>
 #include <string>
 
 #include "ehagp/io/atomic_file.hpp"
@@ -11,8 +13,13 @@
 
 namespace ehagp {
 
-// Header of log.csv, in column order.
+// Header of log.csv, in column order: kLogValueColumns numbers, then flags.
 const std::string& log_csv_header();
+
+// The numbers of one log row in header order (every column but the last, flags);
+// the first row's label is NaN (an empty cell in log.csv).
+inline constexpr std::size_t kLogValueColumns = 20;
+std::array<double, kLogValueColumns> log_row_values(const TickRecord& row) noexcept;
 
 // log.csv written row by row as the run streams its ticks: the rows go to
 // "<path>.partial", which commit() renames to path. Destroyed uncommitted (an
