@@ -3,6 +3,7 @@ project(ehagp VERSION 0.2.0 LANGUAGES CXX)
 
 option(EHAGP_BUILD_TESTS "Build the unit, oracle and closed-loop tests" ON)
 option(EHAGP_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(EHAGP_BUILD_PYTHON "Build the Python module ehagp (pybind11) into build/<preset>/python/ehagp" ON)
 option(EHAGP_BUILD_FUZZERS "Build the libFuzzer targets in fuzz/ (needs clang)" OFF)
 option(EHAGP_BUILD_EXAMPLES "Build the examples in examples/ (rig programs using ehagp::control)" ON)
 
@@ -10,6 +11,7 @@ set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)  # the static pieces are linked into the Python module too
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 include(GNUInstallDirs)
 
@@ -53,6 +55,9 @@ if(EHAGP_BUILD_EXAMPLES)
   add_subdirectory(examples)
 endif()
 ehagp_install_package()
+if(EHAGP_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()
 
 if(EHAGP_BUILD_TESTS)
   enable_testing()

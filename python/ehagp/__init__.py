@@ -1,0 +1,407 @@
+"""ehagp: sliding-mode control of an electrohydraulic actuator with online
+Gaussian-process compensation (Baumann, Lima, Bessa, COBEM 2019), as a library.
+
+Units are SI throughout: s, m, V, m/s^3 for the disturbance d.
+
+    >>> import ehagp
+    >>> r = ehagp.run(ehagp.scenario("cobem2019-tuned"))
+    >>> r.metrics["rms_error_m"], r.t.shape, r.u[:3]
+
+The same computations as the `ehagp` command line (same messages, same
+metrics.json values, same log.csv columns); long calls release the GIL and
+stop on Ctrl-C with KeyboardInterrupt.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import numbers
+import os
+import sys
+import tomllib
+
+import numpy as np
+
+from . import _ehagp
+
+__all__ = [
+    "Scenario", "scenario", "scenario_names", "controller_names", "run", "compare", "simulate", "params",
+    "RunResult", "Columns", "SmcController", "ControlOutput", "OnlineGp", "fit_gp", "sweep", "SweepResult",
+    "log_columns",
+]
+
+ControlOutput = _ehagp.ControlOutput
+
+
+def scenario_names() -> list[str]:
+    """The built-in scenario names (ehagp run --scenario NAME)."""
+    return _ehagp.builtin_scenario_names()
+
+
+def controller_names() -> list[str]:
+    """The controller names: smc (plain SMC), smc-gp (the paper), smc-oracle (true d)."""
+    return _ehagp.controller_names()
+
+
+def log_columns() -> list[str]:
+    """The columns of a run's log (log.csv), in order: t, x, ..., flags."""
+    return _ehagp.log_columns()
+
+
+def _toml_value(value) -> str:
+    """A Python value as the TOML text of `--set section.key=VALUE`."""
+    if isinstance(value, (bool, np.bool_)):
+        return "true" if value else "false"
+    if isinstance(value, numbers.Integral):
+        return str(int(value))
+    if isinstance(value, numbers.Real):
+        v = float(value)
+        if math.isnan(v):
+            return "nan"
+        if math.isinf(v):
+            return "inf" if v > 0 else "-inf"
+        return repr(v)
+    if isinstance(value, str):
+        return json.dumps(value)
+    if isinstance(value, (list, tuple, np.ndarray)):
+        return "[" + ", ".join(_toml_value(v) for v in value) + "]"
+    raise TypeError(f"cannot write {type(value).__name__} {value!r} as a TOML value "
+                    "(allowed: bool, int, float, str, or a list of them)")
+
+
+def _assignments(overrides: dict) -> list[str]:
+    """{"gp.window": 30} or {"gp__window": 30} -> ["gp.window=30"]."""
+    return [f"{key.replace('__', '.')}={_toml_value(value)}" for key, value in overrides.items()]
+
+
+class Scenario:
+    """A scenario: plant, simulation, sensor, trajectory and controller settings.
+
+    Build one with ehagp.scenario(); change fields with .set("gp.window", 30)
+    (the keys of `ehagp config --dump`); every change is validated at once, a bad
+    value raises ValueError naming the field, as the CLI's --set does.
+    """
+
+    __slots__ = ("_core",)
+
+    def __init__(self, core=None):
+        self._core = core if core is not None else _ehagp.Scenario()
+
+    @property
+    def name(self) -> str:
+        """The name written into metrics.json."""
+        return self._core.name
+
+    @property
+    def controller(self) -> str:
+        """The controller selected: smc | smc-gp | smc-oracle."""
+        return self._core.controller
+
+    def set(self, key: str, value) -> "Scenario":
+        """Sets one field, e.g. set("gp.window", 30); returns self. ValueError (the CLI's message) if invalid."""
+        self._core.apply(_assignments({key: value}))
+        return self
+
+    def update(self, overrides: dict | None = None, **kwargs) -> "Scenario":
+        """Sets several fields together (validated once); keys "gp.window" or gp__window=30. Returns self."""
+        self._core.apply(_assignments({**(overrides or {}), **kwargs}))
+        return self
+
+    def get(self, key: str):
+        """The value of a field, e.g. get("gp.window") -> 10 (as TOML reads it)."""
+        section, _, field = key.partition(".")
+        table = tomllib.loads(self.to_toml())
+        try:
+            return table[section][field]
+        except KeyError:
+            raise KeyError(f"{key}: no such field (the keys of ehagp config --dump)") from None
+
+    def with_controller(self, controller: str) -> "Scenario":
+        """A copy with the controller smc | smc-gp | smc-oracle selected."""
+        s = self.copy()
+        s._core.select_controller(controller)
+        return s
+
+    def to_toml(self) -> str:
+        """The full scenario as TOML (ehagp config --dump); loads back to the same values."""
+        return self._core.to_toml()
+
+    def copy(self) -> "Scenario":
+        return Scenario(self._core.copy())
+
+    def __reduce__(self):
+        return (_scenario_from_core, (self._core,))
+
+    def __repr__(self) -> str:
+        return f"Scenario({self.name!r}, controller={self.controller!r})"
+
+
+def _scenario_from_core(core) -> Scenario:
+    return Scenario(core)
+
+
+def scenario(name_or_path: str | os.PathLike | Scenario = "cobem2019-tuned", overrides: dict | None = None,
+             **kwargs) -> Scenario:
+    """A built-in scenario by name (see scenario_names()) or a scenario file (TOML), with overrides.
+
+    scenario("cobem2019-tuned", **{"gp.window": 30}) or scenario("cobem2019-tuned", gp__window=30).
+    Raises ValueError with the CLI's message for an unknown name or an invalid value.
+    """
+    if isinstance(name_or_path, Scenario):
+        s = name_or_path.copy()
+    else:
+        s = Scenario(_ehagp.resolve_scenario(os.fspath(name_or_path)))
+    if overrides or kwargs:
+        s.update(overrides, **kwargs)
+    return s
+
+
+def _as_scenario(s) -> Scenario:
+    return s if isinstance(s, Scenario) else scenario(s)
+
+
+class Columns(dict):
+    """A dict of NumPy columns that also reads as attributes (r.t, r.u)."""
+
+    def __getattr__(self, name):
+        try:
+            return self[name]
+        except KeyError:
+            raise AttributeError(name) from None
+
+    def to_pandas(self):
+        """The columns as a pandas DataFrame (needs pandas)."""
+        import pandas as pd
+        return pd.DataFrame({k: v for k, v in self.items() if isinstance(v, np.ndarray) and v.ndim == 1})
+
+
+class RunResult:
+    """One closed-loop run: .metrics (the dict of metrics.json, SI units) and every
+    log.csv column as a NumPy array: r.t (s), r.x (m), r.u (V), r.d_hat (m/s^3), ...
+    (ehagp.log_columns()); r.columns holds them all."""
+
+    def __init__(self, scenario: Scenario, metrics: dict, columns: dict):
+        self.scenario = scenario
+        self.metrics = metrics
+        self.columns = Columns(columns)
+
+    def __getattr__(self, name):
+        columns = self.__dict__.get("columns", {})
+        if name in columns:
+            return columns[name]
+        raise AttributeError(name)
+
+    def __getitem__(self, name):
+        return self.columns[name]
+
+    def to_pandas(self):
+        """The log as a pandas DataFrame."""
+        return self.columns.to_pandas()
+
+    def __repr__(self) -> str:
+        m = self.metrics
+        return (f"RunResult({m['scenario']!r}, {m['controller']!r}, ticks={m['ticks']}, "
+                f"rms_error_m={m['rms_error_m']!r}, diverged={m['diverged']})")
+
+
+def run(scenario: Scenario | str = "cobem2019-tuned", controller: str | None = None, **overrides) -> RunResult:
+    """One closed-loop run (ehagp run): the scenario with `controller` (smc | smc-gp |
+    smc-oracle; None: the scenario's own) and optional overrides (gp__window=30).
+
+    Returns a RunResult: .metrics as in metrics.json (errors in m, voltages in V,
+    d in m/s^3, wall_time_s in s), and the log columns as NumPy arrays (one row per
+    controller tick, t in s). A run that diverges is returned with
+    metrics["diverged"] True and its rows up to there. Releases the GIL; Ctrl-C
+    stops it with KeyboardInterrupt. ValueError for an invalid scenario.
+    """
+    s = _as_scenario(scenario).copy()
+    if overrides:
+        s.update(overrides)
+    if controller is not None:
+        s = s.with_controller(controller)
+    text, columns = _ehagp.run(s._core)
+    return RunResult(s, json.loads(text), columns)
+
+
+def compare(scenario: Scenario | str = "cobem2019-tuned", controllers=("smc", "smc-gp", "smc-oracle"),
+            **overrides) -> dict[str, RunResult]:
+    """The same scenario under each controller (ehagp compare): {controller: RunResult}."""
+    base = _as_scenario(scenario).copy()
+    if overrides:
+        base.update(overrides)
+    return {c: run(base, c) for c in controllers}
+
+
+def simulate(t, u, plant: Scenario | str = "cobem2019") -> Columns:
+    """Open-loop replay (ehagp simulate): u (V) held from each t (s) to the next, through the
+    plant of a scenario at its simulation.sim_rate_hz, from rest at t[0].
+
+    Returns Columns t (s), x (m), xdot (m/s), xddot (m/s^2), u (V), PL (Pa), xv (m),
+    one row per plant step, and sqrt_clamps (count). ValueError for times that do not increase.
+    """
+    d = _ehagp.simulate(_as_scenario(plant)._core, np.asarray(t, dtype=float), np.asarray(u, dtype=float))
+    return Columns(d)
+
+
+def params(plant: Scenario | str = "cobem2019") -> dict:
+    """The plant's derived numbers (ehagp params --json): a0 (1/s^3), a1 (1/s^2), a2 (1/s),
+    omega_h_hz (Hz), b_at_rest_left / b_at_rest_right (m/(s^3 V))."""
+    return _ehagp.derived_quantities(_as_scenario(plant)._core)
+
+
+class SmcController(_ehagp.SmcController):
+    """The controller of Algorithm 1 alone, as on a rig: step(t, y) with the time (s) and the
+    measured position (m) returns a ControlOutput (u in V, x_hat, s, d_hat, sigma_d, kappa, phi,
+    flags); reset() starts again. Built from a scenario's controller, trajectory and control rate.
+    """
+
+    def __init__(self, scenario: Scenario | str = "cobem2019-tuned", controller: str | None = None):
+        s = _as_scenario(scenario)
+        if controller is not None:
+            s = s.with_controller(controller)
+        super().__init__(s._core)
+
+
+def _hyper_fields(hyper) -> tuple[float, float, list[float]]:
+    if isinstance(hyper, dict):
+        return float(hyper["noise_std"]), float(hyper["signal_std"]), _as_list(hyper["lengthscales"])
+    noise, signal, lengthscales = hyper
+    return float(noise), float(signal), _as_list(lengthscales)
+
+
+def _as_list(v) -> list[float]:
+    return [float(x) for x in np.atleast_1d(np.asarray(v, dtype=float))]
+
+
+class OnlineGp(_ehagp.OnlineGp):
+    """The sliding-window GP of the controller (eqs. 7a, 7b) on its own.
+
+    OnlineGp(dim, window, hyper, policy="fifo", prior_mean=0.0): hyper is
+    {"noise_std", "signal_std", "lengthscales"} or a tuple (sigma_eps, sigma_f, gamma),
+    gamma one value or one per input; policy fifo | keep-first | least-informative.
+    add(x, y) -> "added" | "added-with-jitter" | "rejected-..."; predict(X) with X of
+    shape (n, dim) -> (mean, std) arrays, std the latent (noise-free) std. Exact in
+    O(N^2) per pair. ValueError for invalid hyperparameters or policy.
+    """
+
+    def __init__(self, dim: int, window: int, hyper=(0.6, 3.0, 50.0), policy: str = "fifo",
+                 prior_mean: float = 0.0):
+        noise, signal, lengthscales = _hyper_fields(hyper)
+        super().__init__(dim, window, noise, signal, lengthscales, policy, float(prior_mean))
+
+
+def _log_text(log) -> tuple[str, str]:
+    """(log.csv text, name for messages) from a path or a RunResult."""
+    if isinstance(log, RunResult):
+        names = log_columns()
+        cols = [log.columns[n] for n in names]
+        lines = [",".join(names)]
+        for row in zip(*cols):
+            lines.append(",".join("" if isinstance(v, float) and not math.isfinite(v) else repr(v)
+                                  for v in (x.item() for x in row)))
+        return "\n".join(lines) + "\n", "run result"
+    path = os.fspath(log)
+    try:
+        with open(path, "rb") as f:
+            return f.read().decode("utf-8", "replace"), path
+    except OSError as e:
+        raise ValueError(f"{path}: cannot read the log: {e.strerror}") from None
+
+
+def fit_gp(log, features=("s",), scales=None, max_points: int = 1000, restarts: int = 5, seed: int = 1,
+           ard: bool = True, screening_points: int = 300, prior_mean: str = "zero", b_hat: float = 0.0) -> dict:
+    """GP hyperparameters by maximum marginal likelihood over the pairs a run trained on
+    (ehagp fit-gp): log is a log.csv path or a RunResult. Features are scaled by 1/std
+    (or `scales`), at most max_points pairs evenly spaced in time are used; prior_mean
+    "held-input" fits the targets label + b_hat u[k-1]. Returns noise_std, signal_std,
+    lengthscales (in scaled units), feature_scales, log_marginal_likelihood, converged.
+    """
+    if prior_mean not in ("zero", "held-input"):
+        raise ValueError(f"prior_mean {prior_mean!r}: allowed zero | held-input")
+    text, source = _log_text(log)
+    shift = float(b_hat) if prior_mean == "held-input" else 0.0
+    return _ehagp.fit_gp_log(text, source, list(features), [] if scales is None else [float(s) for s in scales],
+                             max_points, shift, ard, restarts, seed, screening_points)
+
+
+class SweepResult:
+    """A finished sweep: .runs (runs.csv as columns: a pandas DataFrame if pandas is installed,
+    else a dict of NumPy arrays), .summary (summary.json as a dict), .summary_markdown, .out_dir,
+    .header and .rows (the text cells of runs.csv)."""
+
+    def __init__(self, report: dict, out_dir: str):
+        self.out_dir = out_dir
+        self.header = report["header"]
+        self.rows = report["rows"]
+        self.summary = json.loads(report["summary_json"])
+        self.summary_markdown = report["summary_markdown"]
+        self.ran = report.get("ran")
+        self.resumed = report.get("resumed")
+        self.runs = _runs_columns(self.header, self.rows)
+
+    def __repr__(self) -> str:
+        return f"SweepResult({self.out_dir!r}, runs={len(self.rows)})"
+
+
+def _runs_columns(header, rows):
+    columns = {}
+    for j, name in enumerate(header):
+        cells = [r[j] for r in rows]
+        try:
+            columns[name] = np.array([float(c) if c != "" else np.nan for c in cells], dtype=float)
+        except ValueError:
+            columns[name] = np.array(cells, dtype=object)
+    for name in ("index", "seed", "sqrt_clamps", "gp_repairs", "saturations", "ticks"):
+        if name in columns and not np.isnan(columns[name]).any():
+            columns[name] = columns[name].astype(np.int64) if name != "seed" else np.array(
+                [int(r[header.index("seed")]) for r in rows], dtype=np.uint64)
+    try:
+        import pandas as pd
+    except ImportError:
+        return columns
+    return pd.DataFrame(columns)
+
+
+def _progress_printer(progress):
+    if callable(progress):
+        return progress
+    if not progress:
+        return None
+
+    def show(done, total, elapsed_s):
+        end = "\n" if done >= total else ""
+        sys.stderr.write("\r" + _ehagp.progress_line(done, total, elapsed_s) + "\033[K" + end)
+        sys.stderr.flush()
+    return show
+
+
+def sweep(spec: str | os.PathLike, jobs: int = 0, client=None, out: str | os.PathLike | None = None,
+          sets=(), shard: str = "1/1", keep_logs: bool = False, progress=None) -> SweepResult:
+    """A parameter sweep or Monte Carlo study (ehagp sweep SPEC.toml): writes OUT/runs.csv and
+    OUT/summary.json (OUT defaults to out/sweeps/<spec name>) and returns them as a SweepResult.
+
+    client=None runs on `jobs` threads of this machine (0: every core). client=a
+    dask.distributed Client runs each run as a task on that cluster: the same plan and
+    per-run seeds, so the files equal the CLI's (wall times aside) whatever the worker count.
+    Either way it resumes: runs already in OUT/runs.csv are skipped. sets: extra
+    "section.key=value" for every run (--set); shard "K/N" (--shard). progress: True
+    prints a progress line, a callable gets (done, total, elapsed_s).
+    """
+    path = os.fspath(spec)
+    try:
+        with open(path, "rb") as f:
+            text = f.read()
+    except OSError:
+        raise ValueError(f"{path}: cannot open the file: it must be a readable TOML sweep spec") from None
+    base_dir = os.path.abspath(os.path.dirname(path) or ".")
+    key = (text, path, base_dir, tuple(sets), shard)
+    plan = _ehagp.SweepPlan(text, path, base_dir, list(sets), shard)
+    out_dir = os.fspath(out) if out is not None else os.path.join("out", "sweeps", plan.name)
+    show = _progress_printer(progress)
+    if client is None:
+        report = _ehagp.run_sweep(plan, out_dir, jobs, keep_logs, show)
+    else:
+        from ._dask_sweep import run_on_dask
+        report = run_on_dask(key, plan, out_dir, client, keep_logs, show)
+    return SweepResult(report, out_dir)

@@ -1,0 +1,82 @@
+// Scenarios (built-in, from a file, with overrides) and the plant's derived numbers.
+
+#include <pybind11/stl.h>
+
+#include <filesystem>
+
+#include "bindings.hpp"
+#include "ehagp/io/config_file.hpp"
+#include "ehagp/plant/eha_params.hpp"
+#include "ehagp/scenario/scenario.hpp"
+
+namespace ehagp::python {
+namespace {
+
+// As the CLI resolves --scenario NAME and --config FILE (apps/ehagp/scenario_options.cpp):
+// a built-in name, else a scenario file applied over the paper's defaults.
+Scenario resolve_scenario(const std::string& name_or_path) {
+  for (const std::string& n : builtin_scenario_names()) {
+    if (n == name_or_path) return builtin_scenario(n);
+  }
+  if (std::filesystem::exists(name_or_path)) return load_scenario_file(name_or_path, Scenario{});
+  try {
+    return builtin_scenario(name_or_path);
+  } catch (const std::invalid_argument& e) {
+    throw ConfigError(std::string("--scenario: ") + e.what() + " (or the path of a scenario file)");
+  }
+}
+
+}  // namespace
+
+void bind_scenario(py::module_& m) {
+  py::class_<Scenario>(m, "Scenario", "Everything one closed-loop run needs (plant, simulation, sensor, trajectory, controller).")
+      .def(py::init<>(), "The paper's defaults (scenario cobem2019's parameters, named 'custom').")
+      .def_readwrite("name", &Scenario::name, "name written into metrics.json")
+      .def_property_readonly("controller", [](const Scenario& s) { return controller_name(s); },
+                             "the controller selected: smc | smc-gp | smc-oracle")
+      .def("apply", [](Scenario& s, const std::vector<std::string>& assignments) {
+            Scenario changed = s;  // all or nothing: a rejected assignment leaves the scenario as it was
+            apply_overrides(changed, assignments);
+            s = std::move(changed);
+          },
+          py::arg("assignments"), "Applies 'section.key=value' assignments (TOML values) together, then validates.")
+      .def("select_controller", [](Scenario& s, const std::string& name) {
+            Scenario changed = s;
+            try {
+              select_controller(changed, name);
+            } catch (const std::invalid_argument& e) {
+              throw ConfigError(std::string("--controller: ") + e.what());
+            }
+            s = std::move(changed);
+          },
+          py::arg("name"))
+      .def("validate", &Scenario::validate, "Raises ValueError naming the first invalid field.")
+      .def("to_toml", &dump_scenario_toml, "The full scenario as TOML (ehagp config --dump).")
+      .def("copy", [](const Scenario& s) { return s; })
+      .def("__copy__", [](const Scenario& s) { return s; })
+      .def("__deepcopy__", [](const Scenario& s, py::dict) { return s; }, py::arg("memo"))
+      .def(py::pickle([](const Scenario& s) { return dump_scenario_toml(s); },
+                      [](const std::string& toml) {
+                        Scenario s;
+                        apply_toml(s, toml, "pickled scenario");
+                        return s;
+                      }));
+
+  m.def("resolve_scenario", &resolve_scenario, py::arg("name_or_path"));
+  m.def("builtin_scenario_names", &builtin_scenario_names);
+  m.def("controller_names", &controller_names);
+  m.def("derived_quantities", [](const Scenario& s) {
+        const DerivedQuantities q = derived_quantities(s.plant);
+        py::dict d;
+        d["a0"] = q.a.a0;
+        d["a1"] = q.a.a1;
+        d["a2"] = q.a.a2;
+        d["omega_h_hz"] = q.omega_h_hz;
+        d["b_at_rest_left"] = q.b_at_rest_left;
+        d["b_at_rest_right"] = q.b_at_rest_right;
+        return d;
+      },
+      py::arg("scenario"));
+}
+
+}  // namespace ehagp::python

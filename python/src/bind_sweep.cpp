@@ -1,0 +1,130 @@
+// Sweeps: on this machine's threads (run_sweep), or run by run from Python (a
+// Dask task per run) with the same plan, the same rows and the same files.
+
+#include <pybind11/stl.h>
+
+#include <filesystem>
+#include <mutex>
+
+#include "bindings.hpp"
+#include "ehagp/sweep/progress.hpp"
+#include "ehagp/sweep/sweep_journal.hpp"
+#include "ehagp/sweep/sweep_runner.hpp"
+
+namespace ehagp::python {
+namespace {
+
+// A parsed spec and the runs of one shard, rebuilt identically from the same text on any worker.
+class SweepPlan {
+ public:
+  SweepPlan(const std::string& text, const std::string& source, const std::string& base_dir,
+            const std::vector<std::string>& sets, const std::string& shard)
+      : spec_(parse_sweep_spec(text, source, base_dir, sets)), shard_(parse_shard(shard)), plan_(plan_runs(spec_, shard_)) {}
+  const SweepSpec& spec() const noexcept { return spec_; }
+  const Shard& shard() const noexcept { return shard_; }
+  const std::vector<PlannedRun>& runs() const noexcept { return plan_; }
+
+ private:
+  SweepSpec spec_;
+  Shard shard_;
+  std::vector<PlannedRun> plan_;
+};
+
+struct ProgressState {
+  std::mutex mutex;
+  SweepProgress latest;
+  std::size_t reported = 0;
+};
+
+py::dict report_dict(const RunsTable& table, const SweepSummary& summary) {
+  py::dict d;
+  d["header"] = table.header;
+  d["rows"] = table.rows;
+  d["summary_json"] = summary_json(summary);
+  d["summary_markdown"] = summary_markdown(summary);
+  return d;
+}
+
+}  // namespace
+
+void bind_sweep(py::module_& m) {
+  py::class_<SweepPlan>(m, "SweepPlan")
+      .def(py::init<const std::string&, const std::string&, const std::string&, const std::vector<std::string>&,
+                    const std::string&>(),
+           py::arg("text"), py::arg("source"), py::arg("base_dir"), py::arg("sets"), py::arg("shard"))
+      .def_property_readonly("name", [](const SweepPlan& p) { return p.spec().name; })
+      .def_property_readonly("size", [](const SweepPlan& p) { return p.runs().size(); })
+      .def_property_readonly("header", [](const SweepPlan& p) { return runs_header(p.spec()); })
+      .def("run_id", [](const SweepPlan& p, std::size_t k) { return p.runs().at(k).id; }, py::arg("position"))
+      .def("run",
+           [](const SweepPlan& p, std::size_t k, const std::string& keep_logs_dir) {
+             const PlannedRun& run = p.runs().at(k);
+             return call_interruptible(
+                 [&](const std::atomic<bool>* stop) { return run_planned(p.spec(), run, keep_logs_dir, stop); });
+           },
+           py::arg("position"), py::arg("keep_logs_dir") = "",
+           "The runs.csv row of run `position` of this shard's plan; empty if interrupted.");
+
+  py::class_<SweepJournal>(m, "SweepJournal")
+      .def(py::init([](const SweepPlan& p, const std::string& out_dir) {
+             return std::make_unique<SweepJournal>(p.spec(), p.runs(), out_dir);
+           }),
+           py::arg("plan"), py::arg("out_dir"))
+      .def_property_readonly("pending",
+                             [](const SweepJournal& j) {
+                               std::vector<std::size_t> positions;
+                               for (const PlannedRun* r : j.pending()) {
+                                 positions.push_back(static_cast<std::size_t>(r - j.plan().data()));
+                               }
+                               return positions;
+                             })
+      .def_property_readonly("resumed", &SweepJournal::resumed)
+      .def_property_readonly("dropped_torn_line", &SweepJournal::dropped_torn_line)
+      .def("record", &SweepJournal::record, py::arg("row"))
+      .def("finish", [](SweepJournal& j) {
+        const RunsTable& table = j.finish();
+        return report_dict(table, j.summary());
+      });
+
+  m.def("progress_line", [](std::size_t done, std::size_t total, double elapsed) {
+    return progress_line({done, total, elapsed});
+  });
+
+  m.def("run_sweep",
+        [](const SweepPlan& p, const std::string& out_dir, unsigned jobs, bool keep_logs, const py::object& progress) {
+          SweepOptions options;
+          options.out_dir = out_dir;
+          options.jobs = jobs;
+          options.shard = p.shard();
+          options.keep_logs = keep_logs;
+          ProgressState state;
+          const auto on_progress = [&state](const SweepProgress& sp) {
+            const std::lock_guard lock(state.mutex);
+            state.latest = sp;
+          };
+          const auto poll = [&] {
+            if (progress.is_none()) return;
+            SweepProgress sp;
+            {
+              const std::lock_guard lock(state.mutex);
+              if (state.latest.done == state.reported) return;
+              sp = state.latest;
+              state.reported = sp.done;
+            }
+            progress(sp.done, sp.total, sp.elapsed_s);
+          };
+          const SweepReport r = call_interruptible(
+              [&](const std::atomic<bool>* stop) { return run_sweep(p.spec(), options, stop, on_progress); }, poll);
+          poll();
+          py::dict d = report_dict(r.table, r.summary);
+          d["ran"] = r.ran;
+          d["resumed"] = r.resumed;
+          d["jobs"] = r.jobs;
+          d["elapsed_s"] = r.elapsed_s;
+          return d;
+        },
+        py::arg("plan"), py::arg("out_dir"), py::arg("jobs"), py::arg("keep_logs"), py::arg("progress"),
+        "ehagp sweep on this machine's threads; progress(done, total, elapsed_s) is called from this thread.");
+}
+
+}  // namespace ehagp::python

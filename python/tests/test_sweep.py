@@ -1,0 +1,113 @@
+"""ehagp.sweep equals `ehagp sweep`: on this machine's threads, and on a Dask
+LocalCluster of 2 worker processes (loopback only), row for row; resumable."""
+
+import csv
+import json
+import shutil
+
+import pytest
+
+import ehagp
+
+SPEC = """
+[sweep]
+name = "pytest-sweep"
+description = "a small grid x Monte Carlo study for the Python tests"
+base = "cobem2019-tuned"
+controllers = ["smc", "smc-gp"]
+seed = 42
+samples = 4
+
+[set]
+simulation.duration_s = 4.0
+
+[grid]
+gp.window = [5, 10]
+
+[random]
+plant.load_mass_kg = { dist = "uniform", low = 0.8, high = 1.2, relative = true }
+sensor.noise_std_m = { dist = "uniform", low = 0.0, high = 2e-6 }
+sensor.seed = { dist = "integer", low = 1, high = 1000000000 }
+"""
+RUNS = 2 * 2 * 4
+
+
+def read_rows(path):
+    with open(path, newline="") as f:
+        rows = list(csv.reader(f))
+    wall = rows[0].index("wall_time_s")
+    return [r[:wall] + r[wall + 1:] for r in rows]
+
+
+def without_wall_times(summary_path):
+    def strip(obj):
+        if isinstance(obj, dict):
+            return {k: strip(v) for k, v in obj.items() if v != "wall_time_s" and k != "wall_time_s"}
+        if isinstance(obj, list):
+            return [strip(v) for v in obj if not (isinstance(v, dict) and v.get("metric") == "wall_time_s")]
+        return obj
+    return strip(json.loads(summary_path.read_text()))
+
+
+@pytest.fixture(scope="module")
+def spec_and_cli_out(tmp_path_factory, cli):
+    d = tmp_path_factory.mktemp("sweep")
+    spec = d / "spec.toml"
+    spec.write_text(SPEC)
+    p = cli("sweep", spec, "--jobs", "2", "--quiet", "--out", d / "cli")
+    assert p.returncode == 0, p.stderr
+    rows = read_rows(d / "cli" / "runs.csv")
+    assert len(rows) == RUNS + 1
+    return spec, d / "cli"
+
+
+def assert_same_as_cli(out, cli_out):
+    assert read_rows(out / "runs.csv") == read_rows(cli_out / "runs.csv")
+    assert without_wall_times(out / "summary.json") == without_wall_times(cli_out / "summary.json")
+
+
+def test_local_threads_equal_cli(tmp_path, spec_and_cli_out):
+    spec, cli_out = spec_and_cli_out
+    seen = []
+    r = ehagp.sweep(spec, jobs=2, out=tmp_path / "py", progress=lambda done, total, t: seen.append((done, total)))
+    assert_same_as_cli(tmp_path / "py", cli_out)
+    assert r.ran == RUNS and len(r.rows) == RUNS
+    assert seen and seen[-1] == (RUNS, RUNS)
+    runs = r.runs
+    assert list(runs["index"]) == list(range(RUNS))
+    assert float(runs["rms_error_m"][0]) > 0
+
+
+def test_dask_local_cluster_equals_cli_and_resumes(tmp_path, spec_and_cli_out):
+    distributed = pytest.importorskip("distributed")
+    spec, cli_out = spec_and_cli_out
+    # Half the runs already done (as an interrupted sweep leaves them): the cluster runs the rest.
+    resumed = tmp_path / "dask"
+    resumed.mkdir()
+    lines = (cli_out / "runs.csv").read_text().splitlines(keepends=True)
+    (resumed / "runs.csv").write_text("".join(lines[:1 + RUNS // 2]))
+    with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True, host="127.0.0.1",
+                                  dashboard_address=None) as cluster, distributed.Client(cluster) as client:
+        assert len(client.scheduler_info()["workers"]) == 2
+        progress = []
+        r = ehagp.sweep(spec, client=client, out=resumed, progress=lambda d, t, e: progress.append(d))
+        assert r.resumed == RUNS // 2 and r.ran == RUNS - RUNS // 2
+        assert progress[-1] == RUNS - RUNS // 2
+        assert_same_as_cli(resumed, cli_out)
+        fresh = tmp_path / "dask-fresh"
+        r = ehagp.sweep(spec, client=client, out=fresh)
+        assert r.ran == RUNS
+        assert_same_as_cli(fresh, cli_out)
+        again = ehagp.sweep(spec, client=client, out=fresh)
+        assert again.ran == 0 and again.resumed == RUNS
+
+
+def test_bad_spec_is_the_cli_message(tmp_path, cli):
+    bad = tmp_path / "bad.toml"
+    bad.write_text(SPEC.replace('dist = "uniform", low = 0.8', 'dist = "gauss", low = 0.8'))
+    p = cli("sweep", bad, "--out", tmp_path / "o")
+    assert p.returncode == 2
+    with pytest.raises(ValueError) as e:
+        ehagp.sweep(bad, out=tmp_path / "o2")
+    assert str(e.value) in p.stderr
+    shutil.rmtree(tmp_path / "o2", ignore_errors=True)
