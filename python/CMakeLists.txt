@@ -22,14 +22,18 @@ endforeach()
 add_custom_target(ehagp_python_package ALL DEPENDS ${ehagp_python_outputs})
 add_dependencies(_ehagp ehagp_python_package)
 
-# cmake --install: into the interpreter's site directory, or under the prefix when one is given.
-if(CMAKE_INSTALL_PREFIX_INITIALIZED_TO_DEFAULT)
-  set(EHAGP_PYTHON_INSTALL_DIR ${Python3_SITEARCH} CACHE PATH "where cmake --install puts the ehagp package")
+# cmake --install: into the interpreter's site directory (Python3_SITEARCH, under the default
+# prefix /usr/local), relative to the prefix so that `cmake --install --prefix DIR` and
+# -DCMAKE_INSTALL_PREFIX=DIR put it in DIR/lib/python3.X/... instead.
+cmake_path(IS_PREFIX CMAKE_INSTALL_PREFIX "${Python3_SITEARCH}" NORMALIZE ehagp_site_under_prefix)
+if(CMAKE_INSTALL_PREFIX_INITIALIZED_TO_DEFAULT AND ehagp_site_under_prefix)
+  file(RELATIVE_PATH ehagp_site_dir ${CMAKE_INSTALL_PREFIX} ${Python3_SITEARCH})
+elseif(CMAKE_INSTALL_PREFIX_INITIALIZED_TO_DEFAULT)
+  set(ehagp_site_dir ${Python3_SITEARCH})
 else()
-  set(EHAGP_PYTHON_INSTALL_DIR
-      ${CMAKE_INSTALL_PREFIX}/lib/python${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}/site-packages
-      CACHE PATH "where cmake --install puts the ehagp package")
+  set(ehagp_site_dir lib/python${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}/site-packages)
 endif()
+set(EHAGP_PYTHON_INSTALL_DIR ${ehagp_site_dir} CACHE PATH "where cmake --install puts the ehagp package")
 install(TARGETS _ehagp LIBRARY DESTINATION ${EHAGP_PYTHON_INSTALL_DIR}/ehagp COMPONENT python)
 install(FILES ${ehagp_python_outputs} DESTINATION ${EHAGP_PYTHON_INSTALL_DIR}/ehagp COMPONENT python)
 

@@ -21,9 +21,10 @@ def test_python_closed_loop_equals_run():
             x[k] = ehagp.simulate(t[:k + 1], u[:k + 1], plant=s).x[-1]
         out = controller.step(t[k], x[k])  # no sensor noise in this scenario: y = x
         u[k] = out.u
-    np.testing.assert_allclose(t, ref.t, rtol=0, atol=1e-12)
-    np.testing.assert_allclose(x, ref.x, rtol=0, atol=1e-12)
-    np.testing.assert_allclose(u, ref.u, rtol=0, atol=1e-9)
+    # Bit for bit: the same RK4 steps on the same grid, the same controller arithmetic.
+    assert np.array_equal(t, ref.t)
+    assert np.array_equal(x, ref.x)
+    assert np.array_equal(u, ref.u)
 
 
 def test_step_output_and_reset():
