@@ -22,25 +22,27 @@ endforeach()
 add_custom_target(ehagp_python_package ALL DEPENDS ${ehagp_python_outputs})
 add_dependencies(_ehagp ehagp_python_package)
 
-# cmake --install: into the interpreter's site directory (Python3_SITEARCH, under the default
-# prefix /usr/local), relative to the prefix so that `cmake --install --prefix DIR` and
-# -DCMAKE_INSTALL_PREFIX=DIR put it in DIR/lib/python3.X/... instead.
-cmake_path(IS_PREFIX CMAKE_INSTALL_PREFIX "${Python3_SITEARCH}" NORMALIZE ehagp_site_under_prefix)
-if(CMAKE_INSTALL_PREFIX_INITIALIZED_TO_DEFAULT AND ehagp_site_under_prefix)
-  file(RELATIVE_PATH ehagp_site_dir ${CMAKE_INSTALL_PREFIX} ${Python3_SITEARCH})
-elseif(CMAKE_INSTALL_PREFIX_INITIALIZED_TO_DEFAULT)
-  set(ehagp_site_dir ${Python3_SITEARCH})
-else()
-  set(ehagp_site_dir lib/python${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}/site-packages)
-endif()
-set(EHAGP_PYTHON_INSTALL_DIR ${ehagp_site_dir} CACHE PATH "where cmake --install puts the ehagp package")
-install(TARGETS _ehagp LIBRARY DESTINATION ${EHAGP_PYTHON_INSTALL_DIR}/ehagp COMPONENT python)
-install(FILES ${ehagp_python_outputs} DESTINATION ${EHAGP_PYTHON_INSTALL_DIR}/ehagp COMPONENT python)
+# cmake --install: into the site directory of /usr/bin/python3 (Python3_SITEARCH) under the
+# default prefix /usr/local; under any other prefix (cmake --install --prefix DIR, or
+# -DCMAKE_INSTALL_PREFIX=DIR) into DIR/lib/python3.X/site-packages (then PYTHONPATH=that).
+# Decided at install time, when --prefix is known. DESTDIR is honoured either way.
+set(ehagp_prefix_dir lib/python${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}/site-packages)
+list(TRANSFORM ehagp_python_outputs PREPEND "\"" OUTPUT_VARIABLE ehagp_quoted)
+list(TRANSFORM ehagp_quoted APPEND "\"")
+list(JOIN ehagp_quoted " " ehagp_quoted)
+install(CODE "
+  if(CMAKE_INSTALL_PREFIX STREQUAL \"/usr/local\")
+    set(ehagp_site \"${Python3_SITEARCH}\")
+  else()
+    set(ehagp_site \"\${CMAKE_INSTALL_PREFIX}/${ehagp_prefix_dir}\")
+  endif()
+  file(INSTALL DESTINATION \"\${ehagp_site}/ehagp\" TYPE FILE FILES \"$<TARGET_FILE:_ehagp>\" ${ehagp_quoted})
+" COMPONENT python)
 
 if(EHAGP_BUILD_TESTS)
   # The pytest suite (python/tests) against the module just built, and the examples.
   add_test(NAME python_pytest
     COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/tests)
   set_tests_properties(python_pytest PROPERTIES TIMEOUT 900
-    ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;EHAGP_CLI=${CMAKE_BINARY_DIR}/bin/ehagp;EHAGP_SOURCE_DIR=${PROJECT_SOURCE_DIR};MPLBACKEND=Agg")
+    ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;EHAGP_BUILD_DIR=${CMAKE_BINARY_DIR};EHAGP_CLI=${CMAKE_BINARY_DIR}/bin/ehagp;EHAGP_SOURCE_DIR=${PROJECT_SOURCE_DIR};MPLBACKEND=Agg")
 endif()
