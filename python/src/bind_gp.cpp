@@ -6,6 +6,8 @@
 #include <sstream>
 
 #include "bindings.hpp"
+#include "ehagp/common/name_table.hpp"
+#include "ehagp/control/gp_features.hpp"
 #include "ehagp/gp/hyperparameter_fit.hpp"
 #include "ehagp/gp/online_gp.hpp"
 #include "ehagp/io/errors.hpp"
@@ -44,7 +46,8 @@ void bind_gp(py::module_& m) {
       .def(py::init([](std::size_t dim, std::size_t window, double noise_std, double signal_std,
                        const std::vector<double>& lengthscales, const std::string& policy, double prior_mean) {
              return std::make_unique<OnlineGp>(dim, window, GpHyperparameters{noise_std, signal_std, lengthscales},
-                                               make_window_policy(policy), PriorMean::constant(prior_mean));
+                                               make_window_policy(parse_mode<WindowPolicyKind>("policy", policy)),
+                                               PriorMean::constant(prior_mean));
            }),
            py::arg("dim"), py::arg("window"), py::arg("noise_std"), py::arg("signal_std"), py::arg("lengthscales"),
            py::arg("policy"), py::arg("prior_mean"))
@@ -93,17 +96,32 @@ void bind_gp(py::module_& m) {
       });
 
   m.def("fit_gp_log",
-        [](const std::string& text, const std::string& source, const std::vector<std::string>& features,
+        [](const std::string& text, const std::string& source, const std::vector<std::string>& feature_names,
            std::vector<double> scales, std::size_t max_points, double prior_shift, bool ard, std::size_t restarts,
            std::uint64_t seed, std::size_t screening_points) {
+          std::vector<GpFeature> features;
+          try {
+            for (const std::string& name : feature_names) features.push_back(parse_mode<GpFeature>("--features", name));
+            FeatureMap(features, std::vector<double>(features.size(), 1.0));  // count, duplicates
+          } catch (const std::invalid_argument& e) {
+            throw ConfigError(std::string("--features: ") + e.what());
+          }
           std::istringstream in(text);
           const LogTable table = LogTable::read(in, source, log_columns_for_pairs(features));
           const LoggedGpPairs pairs = logged_gp_pairs(table, features, source);
           if (pairs.labels.size() < 2) throw InputError(source + ": only one complete pair: nothing to fit");
-          if (scales.empty()) scales = standardizing_scales(pairs, features, source);
-          if (scales.size() != features.size()) {
-            throw ConfigError("scales has " + std::to_string(scales.size()) +
-                              " values: it needs one per feature (" + std::to_string(features.size()) + ")");
+          if (scales.empty()) {
+            scales = standardizing_scales(pairs, feature_names, source);
+          } else {
+            if (scales.size() != features.size()) {
+              throw ConfigError("--scales has " + std::to_string(scales.size()) +
+                                " values: it needs one per feature (" + std::to_string(features.size()) + ")");
+            }
+            try {
+              FeatureMap(features, scales);
+            } catch (const std::invalid_argument& e) {
+              throw ConfigError(std::string("--scales: ") + e.what());
+            }
           }
           Eigen::VectorXd d_true;
           const GpTrainingSet data = logged_training_set(pairs, scales, max_points, prior_shift, d_true);
@@ -115,7 +133,7 @@ void bind_gp(py::module_& m) {
           const GpFitResult fit =
               call_interruptible([&](const std::atomic<bool>*) { return fit_hyperparameters(data, options); });
           py::dict d = hyper_dict(fit.hyperparameters);
-          d["features"] = features;
+          d["features"] = feature_names;
           d["feature_scales"] = scales;
           d["pairs"] = data.size();
           d["log_marginal_likelihood"] = fit.log_marginal_likelihood;

@@ -9,7 +9,7 @@ import pytest
 
 import ehagp
 
-SCENARIOS = ["cobem2019", "cobem2019-tuned", "cobem2019-noise", "cobem2019-mismatch"]
+SCENARIOS = ehagp.scenario_names()
 
 
 def read_log_csv(path):
@@ -22,8 +22,11 @@ def read_log_csv(path):
     return header, columns
 
 
-def test_the_builtin_scenarios_are_the_cli_ones():
-    assert ehagp.scenario_names() == SCENARIOS
+def test_the_builtin_scenarios_are_the_cli_ones(cli):
+    listed = cli("run", "--scenario", "no-such-scenario").stderr  # the CLI names every built-in one
+    assert len(SCENARIOS) >= 4
+    assert all(f"{name}" in listed for name in SCENARIOS)
+    assert ", ".join(SCENARIOS) in listed
 
 
 @pytest.mark.parametrize("name", SCENARIOS)
