@@ -5,6 +5,8 @@
 #include <filesystem>
 
 #include "bindings.hpp"
+#include "ehagp/common/field_error.hpp"
+#include "ehagp/common/name_table.hpp"
 #include "ehagp/io/config_file.hpp"
 #include "ehagp/plant/eha_params.hpp"
 #include "ehagp/scenario/scenario.hpp"
@@ -41,13 +43,11 @@ void bind_scenario(py::module_& m) {
           },
           py::arg("assignments"), "Applies 'section.key=value' assignments (TOML values) together, then validates.")
       .def("select_controller", [](Scenario& s, const std::string& name) {
-            Scenario changed = s;
-            try {
-              select_controller(changed, name);
-            } catch (const std::invalid_argument& e) {
-              throw ConfigError(std::string("--controller: ") + e.what());
+            try {  // as `ehagp run --controller NAME` (apps/ehagp/cmd_run.cpp)
+              s.controller.compensator = parse_named(controller_table(), "--controller", name);
+            } catch (const FieldError& e) {
+              throw ConfigError(e.what());
             }
-            s = std::move(changed);
           },
           py::arg("name"))
       .def("validate", &Scenario::validate, "Raises ValueError naming the first invalid field.")
