@@ -28,7 +28,7 @@ void bind_controller(py::module_& m) {
       .def_readonly("kappa", &ControlOutput::kappa, "kappa of Algorithm 1 line 12, m/s^3")
       .def_readonly("phi", &ControlOutput::phi, "boundary layer used this tick, m/s^2")
       .def_readonly("label", &ControlOutput::label, "disturbance observed for the previous tick, m/s^3 (NaN at first)")
-      .def_readonly("flags", &ControlOutput::flags, "bits: 1 saturated, 2 GP repair, 4 oracle requested but not given")
+      .def_readonly("flags", &ControlOutput::flags, "bits: 1 saturated, 2 GP repair, 4 oracle requested but not given, 8 period jitter, 16 no reference")
       .def("__repr__", [](const ControlOutput& c) {
         return "ControlOutput(u=" + std::to_string(c.u) + " V, s=" + std::to_string(c.s) +
                ", d_hat=" + std::to_string(c.d_hat) + ", sigma_d=" + std::to_string(c.sigma_d) + ")";
@@ -41,10 +41,9 @@ void bind_controller(py::module_& m) {
            }),
            py::arg("scenario"))
       .def("step",
-           [](SmcController& c, double t, double y, double oracle_jerk) { return c.step({t, y, oracle_jerk}); },
-           py::arg("t"), py::arg("y"), py::arg("oracle_jerk") = std::nan(""),
-           "One tick at time t (s) with the measured position y (m); oracle_jerk: the true x''' (m/s^3), "
-           "for the oracle compensator or label only. Allocates nothing in C++.")
+           [](SmcController& c, double t, double y) { return c.step({t, y}); }, py::arg("t"), py::arg("y"),
+           "One tick at the measured time t (s) with the measured position y (m), tracking the scenario's "
+           "trajectory. Allocates nothing in C++.")
       .def("reset", &SmcController::reset, "Back to the state before the first tick (the GP forgets its pairs).")
       .def_property_readonly("b_hat", &SmcController::b_hat, "b_hat of eq. (12) in use, m/(s^3 V)")
       .def_property_readonly("gp_size", [](const SmcController& c) { return c.gp() ? c.gp()->size() : 0; },
