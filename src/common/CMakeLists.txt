@@ -1,1 +1,1 @@
-ehagp_add_piece(common SOURCES validate.cpp number_format.cpp field_error.cpp name_table.cpp)
+ehagp_add_piece(common SOURCES validate.cpp number_format.cpp field_error.cpp name_table.cpp random.cpp)

@@ -17,7 +17,7 @@ PositionSensor::PositionSensor(const SensorParams& params) : params_(params), rn
 
 double PositionSensor::measure(double x) noexcept {
   double y = x;
-  if (params_.noise_std_m > 0.0) y += params_.noise_std_m * noise_(rng_);
+  if (params_.noise_std_m > 0.0) y += params_.noise_std_m * rng_.normal();
   if (params_.quantization_m > 0.0) y = params_.quantization_m * std::round(y / params_.quantization_m);
   return y;
 }

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <vector>
@@ -56,6 +57,21 @@ TEST(PositionSensor, NoiseHasTheRequestedStd) {
   // 20000 samples: the std of the sample std is about 1/sqrt(40000) = 0.5%.
   EXPECT_NEAR(std, 2e-3, 2e-3 * 0.03);
   EXPECT_NEAR(mean, 0.0, 5.0 * 2e-3 / std::sqrt(20000.0));
+}
+
+// The same noise with every standard library: the first draws of seed 7 equal
+// an independent SplitMix64 + Box-Muller written in Python (common/random.hpp's
+// algorithm; math.log/cos may differ from libm in the last bit, hence 1e-14).
+TEST(PositionSensor, NoiseIsThePortableStream) {
+  SensorParams p;
+  p.noise_std_m = 1.0;
+  p.seed = 7;
+  const std::vector<double> reference{1.3649922974572282, -0.3965239752538177, 0.004498526159831532,
+                                      -0.5806130552620294};
+  const auto s = samples(p, 4, 0.0);
+  for (std::size_t i = 0; i < reference.size(); ++i) {
+    EXPECT_NEAR(s[i], reference[i], 1e-14 * std::max(1.0, std::abs(reference[i]))) << i;
+  }
 }
 
 TEST(PositionSensor, Quantization) {

@@ -1,9 +1,11 @@
 #pragma once
 // Position sensor: only x is measured (paper, section 5), optionally with
-// seeded Gaussian noise and quantization.
+// seeded Gaussian noise (common/random.hpp: the same noise with every standard
+// library) and quantization.
 
 #include <cstdint>
-#include <random>
+
+#include "ehagp/common/random.hpp"
 
 namespace ehagp {
 
@@ -22,8 +24,7 @@ class PositionSensor {
 
  private:
   SensorParams params_;
-  std::mt19937_64 rng_;
-  std::normal_distribution<double> noise_{0.0, 1.0};
+  SplitMix64 rng_;
 };
 
 }  // namespace ehagp

@@ -1,25 +1,10 @@
 #pragma once
-// Reproducible random numbers for sweeps: SplitMix64 (Steele, Lea, Flood
-// 2014) and the distributions of a random axis, written out here so a draw is
-// the same with every standard library.
+// The distributions of a sweep's random axis, drawn from the portable
+// generator of common/random.hpp, so a draw is the same with every standard library.
 
-#include <cstdint>
+#include "ehagp/common/random.hpp"
 
 namespace ehagp {
-
-class SplitMix64 {
- public:
-  explicit SplitMix64(std::uint64_t seed) : state_(seed) {}
-  std::uint64_t next();
-  double uniform();  // in (0, 1)
-  double normal();   // standard normal (Box-Muller)
-
- private:
-  std::uint64_t state_;
-};
-
-// Mixes values into one seed: mix_seed(mix_seed(a, b), c) differs for every (a, b, c).
-std::uint64_t mix_seed(std::uint64_t seed, std::uint64_t value);
 
 enum class DistributionKind { kUniform, kNormal, kLogNormal, kInteger };
 
