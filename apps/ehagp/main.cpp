@@ -11,6 +11,18 @@ namespace {
 
 using namespace ehagp::cli;
 
+template <class... Errors>
+bool is_one_of(const std::exception& e) {
+  return (... || (dynamic_cast<const Errors*>(&e) != nullptr));
+}
+
+// The one exception -> exit-code table: what the user gave is wrong (a scenario
+// or --set value, an input file, any FieldError or other invalid_argument) -> 2;
+// anything else (I/O, a failed run) -> 1.
+int exit_code_of(const std::exception& e) {
+  return is_one_of<ehagp::ConfigError, ehagp::InputError, std::invalid_argument>(e) ? kExitUsage : kExitFailure;
+}
+
 int run_command_line(int argc, char** argv) {
   CLI::App app{"ehagp: SMC + online GP compensation of an electrohydraulic actuator", "ehagp"};
   app.require_subcommand(1, 1);
@@ -52,18 +64,9 @@ int run_command_line(int argc, char** argv) {
   }
   try {
     return action();
-  } catch (const ehagp::ConfigError& e) {
-    std::cerr << "ehagp: " << e.what() << "\n";
-    return kExitUsage;
-  } catch (const ehagp::InputError& e) {
-    std::cerr << "ehagp: " << e.what() << "\n";
-    return kExitUsage;
-  } catch (const std::invalid_argument& e) {
-    std::cerr << "ehagp: " << e.what() << "\n";
-    return kExitUsage;
   } catch (const std::exception& e) {
     std::cerr << "ehagp: " << e.what() << "\n";
-    return kExitFailure;
+    return exit_code_of(e);
   }
 }
 
