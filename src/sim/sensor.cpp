@@ -6,6 +6,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "ehagp/common/field_error.hpp"
 #include "ehagp/common/validate.hpp"
 
 namespace ehagp {
@@ -14,8 +15,7 @@ void SensorParams::validate() const {
   require_non_negative("sensor.noise_std_m", noise_std_m);
   require_non_negative("sensor.quantization_m", quantization_m);
   if (delay_ticks < 0 || delay_ticks > 1000) {
-    throw std::invalid_argument("sensor.delay_ticks = " + std::to_string(delay_ticks) +
-                                " is not allowed: it must be a whole number of controller ticks in [0, 1000]");
+    throw FieldError("sensor.delay_ticks", std::to_string(delay_ticks), "a whole number of controller ticks in [0, 1000]");
   }
   require_non_negative("sensor.nonlinearity_amplitude_m", nonlinearity_amplitude_m);
   require_positive("sensor.nonlinearity_stroke_m", nonlinearity_stroke_m);
@@ -41,7 +41,7 @@ double PositionSensor::measure(double x) noexcept {
   if (params_.nonlinearity_amplitude_m > 0.0) {
     y += params_.nonlinearity_amplitude_m * std::sin(2.0 * std::numbers::pi * y / params_.nonlinearity_stroke_m);
   }
-  if (params_.noise_std_m > 0.0) y += params_.noise_std_m * noise_(rng_);
+  if (params_.noise_std_m > 0.0) y += params_.noise_std_m * rng_.normal();
   if (params_.quantization_m > 0.0) y = params_.quantization_m * std::round(y / params_.quantization_m);
   return y;
 }

@@ -2,13 +2,15 @@
 // Position sensor: only x is measured (paper, section 5), optionally with a
 // transport delay, a smooth stroke-dependent error (magnetostrictive
 // transducers specify about +-40 um over the stroke), seeded Gaussian noise
-// and quantization, applied in that order:
+// (common/random.hpp: the same noise with every standard library) and
+// quantization, applied in that order:
 //   y_k = Q( x_{k-d} + A sin(2 pi x_{k-d} / L) + noise_k ).
 // Every option is off by default: y_k = x_k.
 
 #include <cstdint>
-#include <random>
 #include <vector>
+
+#include "ehagp/common/random.hpp"
 
 namespace ehagp {
 
@@ -33,8 +35,7 @@ class PositionSensor {
 
  private:
   SensorParams params_;
-  std::mt19937_64 rng_;
-  std::normal_distribution<double> noise_{0.0, 1.0};
+  SplitMix64 rng_;
   std::vector<double> delay_line_;  // the last d * samples_per_tick positions, a ring
   std::size_t delay_next_ = 0;      // oldest entry, overwritten by the next call
   bool delay_primed_ = false;       // before the first call the line holds no position yet
