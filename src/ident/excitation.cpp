@@ -4,9 +4,10 @@
 #include <array>
 #include <cmath>
 #include <numbers>
-#include <random>
 #include <sstream>
 #include <stdexcept>
+
+#include "ehagp/common/random.hpp"
 
 namespace ehagp {
 namespace {
@@ -60,13 +61,12 @@ std::vector<VoltageSample> excitation(const ExcitationParams& p) {
   } else {
     // Log-spaced lines with uniform random phases: an amplitude spread close to Gaussian,
     // so the voltage crosses both dead-zone edges at every level.
-    std::mt19937_64 rng(p.seed);
-    std::uniform_real_distribution<double> phase(0.0, kTwoPi);
+    SplitMix64 rng(p.seed);  // common/random: the same phases with every standard library
     std::vector<double> f(static_cast<std::size_t>(p.lines)), ph(f.size());
     for (std::size_t i = 0; i < f.size(); ++i) {
       const double s = f.size() == 1 ? 0.0 : static_cast<double>(i) / static_cast<double>(f.size() - 1);
       f[i] = p.f_min_hz * std::pow(p.f_max_hz / p.f_min_hz, s);
-      ph[i] = phase(rng);
+      ph[i] = kTwoPi * rng.uniform_from_zero();
     }
     for (std::size_t k = 0; k < n; ++k) {
       double sum = 0.0;
