@@ -18,9 +18,10 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(tomlplusplus REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(SUNDIALS REQUIRED COMPONENTS cvode nvecserial)
+find_package(nlohmann_json 3 REQUIRED)
 
 # One static library per piece (src/<piece>/CMakeLists.txt), dependencies in one
-# direction as in DESIGN.md; `ehagp` links them all. Each piece is also ehagp::<piece>
+# direction (docs/architecture.md); `ehagp` links them all. Each piece is also ehagp::<piece>
 # and is installed in the export set of its package component (cmake/ehagp_package.cmake).
 # ehagp_add_piece(<piece> SOURCES <files>... DEPS <targets>...)
 include(cmake/ehagp_package.cmake)

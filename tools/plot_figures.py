@@ -25,11 +25,14 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
+import record_schema  # noqa: E402  (tools/record_schema.py: the log.schema.json beside each log.csv)
+
 CONTROLLERS = {  # folder: (label, line style); the oracle is a comparison bound, not in the paper
     "smc": ("SMC", dict(color="C0", lw=1.0)),
     "smc-gp": ("SMC+GPR", dict(color="C3", lw=1.0)),
     "smc-oracle": ("SMC+oracle", dict(color="0.45", lw=0.9, ls="--")),
 }
+COLUMNS = ("t", "x", "xd", "u", "e", "d_true", "d_hat", "sigma_d")  # the log columns drawn (log.schema.json)
 REFERENCE = dict(color="k", lw=0.8, ls=":")
 WIDTH = 3.5  # in, one paper column
 ZOOM_S = 2.0  # length of the window of fig3b's second panel
@@ -46,6 +49,10 @@ def load(folder):
         csv = folder / name / "log.csv"
         if not csv.is_file():
             continue
+        fields = record_schema.log_fields(csv)
+        missing = [c for c in COLUMNS if fields is not None and c not in fields]
+        if missing:
+            sys.exit(f"plot_figures: {csv}: its log.schema.json has no column {', '.join(missing)}")
         log = np.atleast_1d(np.genfromtxt(csv, delimiter=",", names=True))
         metrics_file = folder / name / "metrics.json"
         metrics = json.loads(metrics_file.read_text()) if metrics_file.is_file() else {}

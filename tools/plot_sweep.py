@@ -1,14 +1,15 @@
 #!/usr/bin/python3
 """Figures of a sweep from its output folder (`ehagp sweep` or `ehagp sweep-merge`).
 
-Usage: /usr/bin/python3 tools/plot_sweep.py DIR [--out OUTDIR] [--metric rms_error_m]
+Usage: /usr/bin/python3 tools/plot_sweep.py DIR [--out OUTDIR] [--metric rms_error_m] [--ehagp PATH]
 
 Reads DIR/runs.csv and writes into OUTDIR (default DIR):
   box_<metric>.png            box plots of the metric per controller over the completed runs (status ok);
                               with grid axes, one group of boxes per value of the first grid axis
   heatmap_<metric>_<ctrl>.png for two or more grid axes: the median of the metric over the first two grid
                               axes (other axes and samples pooled), one figure per controller
-Metrics ending in _m are drawn in mm. The count of diverged and failed runs of each box is written under it.
+Axis labels, units and scales come from the metrics schema (`ehagp schema --json`, tools/record_schema.py): a
+metric with a table label is drawn in its shown unit (errors in mm). The count of diverged and failed runs of each box is written under it.
 Exit status 2 if DIR has no runs.csv. Uses Debian's numpy and matplotlib.
 """
 import argparse
@@ -22,6 +23,10 @@ matplotlib.use("Agg")
 import matplotlib.colors as mcolors  # noqa: E402
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
+
+import record_schema  # noqa: E402  (tools/record_schema.py: `ehagp schema --json`)
+
+METRICS = {}  # name -> field of the metrics schema, filled in main()
 
 LABELS = {"smc": "SMC", "smc-gp": "SMC+GPR", "smc-oracle": "SMC+oracle"}
 COLORS = {"smc": "C0", "smc-gp": "C3", "smc-oracle": "0.5"}
@@ -42,7 +47,13 @@ def order(values):
 
 
 def scaled(metric):
-    return (1e3, metric[:-2] + " (mm)") if metric.endswith("_m") else (1.0, metric)
+    """The scale and axis label of a metric: from the schema when it has a label, else its name and SI unit."""
+    field = METRICS.get(metric)
+    if field is None:
+        return 1.0, metric
+    if field["label"]:
+        return field["shown_scale"], record_schema.head(field)
+    return 1.0, f"{metric} ({field['unit']})" if field["unit"] not in ("", "1") else metric
 
 
 def values(rows, metric, scale):
@@ -142,7 +153,14 @@ def main():
     p.add_argument("dir", type=pathlib.Path)
     p.add_argument("--out", type=pathlib.Path)
     p.add_argument("--metric", default="rms_error_m")
+    p.add_argument("--ehagp", help="the ehagp program whose schema names the metrics (default: $EHAGP, else "
+                                   "build/release/bin/ehagp)")
     a = p.parse_args()
+    METRICS.update(record_schema.by_name(record_schema.load(a.ehagp)["metrics"]))
+    numeric = [n for n, f in METRICS.items() if f["format"] in ("number", "count")]
+    if a.metric not in numeric:
+        print(f"plot_sweep: --metric {a.metric} is not a metric: allowed are {', '.join(numeric)}", file=sys.stderr)
+        return 2
     runs = a.dir / "runs.csv"
     if not runs.is_file():
         print(f"plot_sweep: {runs} not found: give the folder of `ehagp sweep --out DIR`", file=sys.stderr)

@@ -54,27 +54,30 @@ for scenario in cobem2019-tuned cobem2019-noise cobem2019-mismatch; do
 done
 
 # 3. The table.
-/usr/bin/python3 - "$work" "$out_md" "${variants[@]}" <<'PY'
+/usr/bin/python3 - "$ehagp" "$work" "$out_md" "${variants[@]}" <<'PY'
 import json, sys, pathlib
-work, out = pathlib.Path(sys.argv[1]), sys.argv[2]
-variants = [v.split('|') for v in sys.argv[3:]]
+sys.path.insert(0, "tools")
+import record_schema  # noqa: E402  (the metrics' heads, units and scales: `ehagp schema --json`)
+ehagp, work, out = sys.argv[1], pathlib.Path(sys.argv[2]), sys.argv[3]
+variants = [v.split('|') for v in sys.argv[4:]]
+metrics = record_schema.by_name(record_schema.load(ehagp)["metrics"])
+columns = [metrics[n] for n in ("rms_error_m", "max_abs_error_m", "rms_u_V", "total_variation_u_V",
+                                "rms_disturbance_error", "two_sigma_coverage")]
 lines = ["# Results: a GP that learns the disturbance", "",
          "Produced by `tools/results_table.sh` (`make results`); every run is 90 s at 500/100 Hz.",
          "Fitted hyperparameters come from `ehagp fit-gp` on a logged `cobem2019-tuned` run (below; WORK is the script's temporary folder).", ""]
 for scenario in ["cobem2019-tuned", "cobem2019-noise", "cobem2019-mismatch"]:
     lines += [f"## {scenario}", "",
-              "| variant | RMS e (mm) | max abs e (mm) | RMS u (V) | TV u (V) | RMS d_hat - d | 2 sigma coverage | status |",
-              "|---|---:|---:|---:|---:|---:|---:|---|"]
+              "| variant | " + " | ".join(record_schema.head(c) for c in columns) + " | status |",
+              "|---|" + "---:|" * len(columns) + "---|"]
     for vid, label, _ in variants:
         f = work / scenario / vid / "metrics.json"
         if not f.exists():
-            lines.append(f"| {label} | — | — | — | — | — | — | failed to start |"); continue
+            lines.append(f"| {label} | " + "— | " * len(columns) + "failed to start |"); continue
         m = json.loads(f.read_text())
         status = f"diverged at t = {m['diverged_time_s']:.2f} s" if m["diverged"] else "completed"
-        fmt = lambda v, k=1.0: "n/a" if v is None else f"{k * v:.4g}"
-        lines.append(f"| {label} | {fmt(m['rms_error_m'], 1e3)} | {fmt(m['max_abs_error_m'], 1e3)} | "
-                     f"{fmt(m['rms_u_V'])} | {fmt(m['total_variation_u_V'])} | {fmt(m['rms_disturbance_error'])} | "
-                     f"{fmt(m['two_sigma_coverage'])} | {status} |")
+        lines.append(f"| {label} | " + " | ".join(record_schema.shown(c, m[c["name"]]) for c in columns)
+                     + f" | {status} |")
     lines.append("")
 lines += ["## Reading the table", "",
           "- The label of Algorithm 1 line 16 is d = jerk - f_hat - b_hat u, and on this plant the jerk is",

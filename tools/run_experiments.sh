@@ -18,7 +18,8 @@ for study in noise mismatch gp_window; do
   echo "run_experiments: $study" >&2
   "$bin" sweep "$root/configs/sweeps/$study.toml" --out "$out/$study" --quiet >"$out/$study.md" 2>"$out/$study.log"
   rm -rf "$root/docs/figures/sweeps/$study"
-  /usr/bin/python3 "$root/tools/plot_sweep.py" "$out/$study" --out "$root/docs/figures/sweeps/$study" >&2
+  /usr/bin/python3 "$root/tools/plot_sweep.py" "$out/$study" --out "$root/docs/figures/sweeps/$study" \
+    --ehagp "$bin" >&2
 done
 load="$(cut -d' ' -f1 /proc/loadavg) on $(nproc) cores"
 for jobs in 1 2; do

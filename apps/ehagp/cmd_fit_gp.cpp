@@ -4,22 +4,28 @@
 // snippet for --config.
 
 #include <cmath>
+#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <sstream>
 
 #include "command.hpp"
 #include "ehagp/common/field_error.hpp"
+#include "ehagp/control/controller.hpp"
 #include "ehagp/control/controller_modes.hpp"
 #include "ehagp/control/gp_features.hpp"
+#include "ehagp/control/training_pair.hpp"
 #include "ehagp/gp/hyperparameter_fit.hpp"
 #include "ehagp/io/atomic_file.hpp"
+#include "ehagp/io/config_file.hpp"
 #include "ehagp/io/errors.hpp"
 #include "ehagp/io/log_table.hpp"
-#include "ehagp/common/number_format.hpp"
+#include "ehagp/common/text.hpp"
 
 namespace ehagp::cli {
 namespace {
+
+namespace fs = std::filesystem;
 
 // As typed; fit_gp resolves the names through the name tables of GpFeature and GpPriorMean.
 struct FitGpOptions {
@@ -36,13 +42,23 @@ struct FitGpOptions {
   std::string prior_mean = "zero";
   double b_hat = 0.0;
   std::string out;
+  bool prior_mean_given = false;  // --prior-mean / --b-hat on the command line: they win over config.toml
+  bool b_hat_given = false;
 };
 
-// A TOML float: the shortest text that reads back as the same double.
-std::string toml_float(double v) {
-  std::string s = shortest_double(v);
-  if (s.find_first_of(".en") == std::string::npos) s += ".0";
-  return s;
+// The run's gp.prior_mean and b_hat from the config.toml beside its log.csv (the
+// run folder's effective configuration), where the command line did not give them.
+FitGpOptions with_run_config(FitGpOptions o) {
+  const fs::path config = fs::path(o.log).parent_path() / "config.toml";
+  if ((o.prior_mean_given && o.b_hat_given) || !fs::is_regular_file(config)) return o;
+  const Scenario run = load_scenario_file(config.string(), Scenario{});
+  if (!o.prior_mean_given) o.prior_mean = std::string(mode_name(run.controller.gp.prior_mean));
+  if (!o.b_hat_given) {
+    o.b_hat = SmcController(run.controller, run.trajectory, 1.0 / run.simulation.control_rate_hz).b_hat();
+  }
+  std::cerr << "fit-gp: prior mean " << o.prior_mean << ", b_hat " << shortest_double(o.b_hat) << " from "
+            << config.string() << "\n";
+  return o;
 }
 
 std::string toml_array(const std::vector<double>& v) {
@@ -53,7 +69,7 @@ std::string toml_array(const std::vector<double>& v) {
 
 std::string toml_array(const std::vector<std::string>& v) {
   std::string s = "[";
-  for (std::size_t i = 0; i < v.size(); ++i) s += (i ? ", " : "") + json_string(v[i]);
+  for (std::size_t i = 0; i < v.size(); ++i) s += (i ? ", " : "") + quote(v[i]);
   return s + "]";
 }
 
@@ -107,8 +123,8 @@ GpTrainingSet training_set(const LoggedGpPairs& pairs, const std::vector<double>
     for (Eigen::Index d = 0; d < pairs.features.cols(); ++d) {
       data.inputs(dst, d) = scales[static_cast<std::size_t>(d)] * pairs.features(src, d);
     }
-    data.targets(dst) = pairs.labels(src) + prior_shift * pairs.held_u(src);
-    d_true(dst) = pairs.d_true(src) + prior_shift * pairs.held_u(src);
+    data.targets(dst) = gp_target(pairs.labels(src), pairs.held_u(src), prior_shift);
+    d_true(dst) = gp_target(pairs.d_true(src), pairs.held_u(src), prior_shift);
   }
   return data;
 }
@@ -196,7 +212,8 @@ std::string snippet(const FitGpOptions& o, GpPriorMean prior_mean, const GpFitRe
   return os.str();
 }
 
-int fit_gp(const FitGpOptions& o) {
+int fit_gp(const FitGpOptions& given) {
+  const FitGpOptions o = with_run_config(given);
   std::vector<GpFeature> features;
   try {
     for (const std::string& name : o.features) features.push_back(parse_mode<GpFeature>("--features", name));
@@ -214,7 +231,7 @@ int fit_gp(const FitGpOptions& o) {
   }
   const bool held = prior_mean == GpPriorMean::kHeldInput;
   if (held && !(std::isfinite(o.b_hat) && o.b_hat != 0.0)) {
-    throw ConfigError("--prior-mean held-input needs --b-hat, the run's b_hat (finite, non-zero)");
+    throw ConfigError("--prior-mean held-input needs the run's b_hat (finite, non-zero): --b-hat, or a config.toml beside the log");
   }
 
   const LogTable table = LogTable::read_file(o.log, log_columns_for_pairs(features));
@@ -284,11 +301,18 @@ void add_fit_gp_command(CLI::App& app, Action& action) {
       ->capture_default_str();
   cmd->add_option("--seed", opts->seed, "seed of the restart draws")->capture_default_str();
   cmd->add_flag("--isotropic", opts->isotropic, "one lengthscale for all features (default: one each, ARD)");
-  cmd->add_option("--prior-mean", opts->prior_mean, "the run's gp.prior_mean: one of " + mode_list<GpPriorMean>())
+  CLI::Option* prior = cmd->add_option("--prior-mean", opts->prior_mean,
+                                       "the run's gp.prior_mean (default: from config.toml beside the log, if there): one of " +
+                                           mode_list<GpPriorMean>())
       ->capture_default_str();
-  cmd->add_option("--b-hat", opts->b_hat, "the run's b_hat (needed for --prior-mean held-input)");
+  CLI::Option* b_hat = cmd->add_option("--b-hat", opts->b_hat,
+                                       "the run's b_hat (default: from config.toml beside the log, if there)");
   cmd->add_option("--out", opts->out, "write the TOML snippet here (default: print it)");
-  cmd->callback([opts, &action] { action = [opts] { return fit_gp(*opts); }; });
+  cmd->callback([opts, prior, b_hat, &action] {
+    opts->prior_mean_given = prior->count() > 0;
+    opts->b_hat_given = b_hat->count() > 0;
+    action = [opts] { return fit_gp(*opts); };
+  });
 }
 
 }  // namespace ehagp::cli

@@ -1,9 +1,11 @@
 // `ehagp params [--json]`: derived numbers a user wants before tuning.
 
+#include <iomanip>
 #include <iostream>
+#include <nlohmann/json.hpp>
 
 #include "command.hpp"
-#include "ehagp/common/number_format.hpp"
+#include "ehagp/common/text.hpp"
 #include "ehagp/plant/eha_params.hpp"
 #include "scenario_options.hpp"
 
@@ -27,19 +29,19 @@ int params(const ParamsOptions& o) {
       {"b_at_rest_right", q.b_at_rest_right},
   };
   if (o.json) {
-    std::cout << "{";
-    for (std::size_t i = 0; i < std::size(rows); ++i) {
-      std::cout << (i ? ", " : "") << "\"" << rows[i].first << "\": " << json_number(rows[i].second);
-    }
-    std::cout << "}\n";
+    nlohmann::ordered_json j;  // a non-finite number is written as null
+    for (const auto& [name, value] : rows) j[name] = value;
+    std::cout << j.dump() << "\n";
     return kExitOk;
   }
   const char* units[] = {"1/s^3", "1/s^2", "1/s", "Hz", "m/(s^3 V)", "m/(s^3 V)"};
   std::cout << "plant of scenario " << s.name << " (eqs. 2a-2c, 3)\n";
   for (std::size_t i = 0; i < std::size(rows); ++i) {
-    std::printf("  %-16s %14.6g  %s\n", rows[i].first, rows[i].second, units[i]);
+    std::cout << "  " << std::left << std::setw(16) << rows[i].first << " " << std::right << std::setw(14)
+              << significant(rows[i].second, 6) << "  " << units[i] << "\n";
   }
-  std::printf("  control Nyquist  %14.6g  Hz (control_rate_hz / 2)\n", s.simulation.control_rate_hz / 2.0);
+  std::cout << "  control Nyquist  " << std::setw(14) << significant(s.simulation.control_rate_hz / 2.0, 6)
+            << "  Hz (control_rate_hz / 2)\n";
   return kExitOk;
 }
 

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "command.hpp"
+#include "ehagp/common/text.hpp"
 #include "ehagp/io/atomic_file.hpp"
 #include "ehagp/io/config_file.hpp"
 #include "ehagp/plant/eha_params.hpp"
@@ -51,12 +52,6 @@ std::string scenario_changes(const Scenario& literal, const Scenario& tuned) {
   return out;
 }
 
-std::string fmt(const char* f, double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, f, v);
-  return buf;
-}
-
 std::string literal_section(const Scenario& s, const std::vector<Metrics>& runs) {
   const DerivedQuantities q = derived_quantities(s.plant);
   std::ostringstream os;
@@ -64,22 +59,22 @@ std::string literal_section(const Scenario& s, const std::vector<Metrics>& runs)
   for (const Metrics& m : runs) {
     os << "- " << m.controller << ": ";
     if (m.diverged) {
-      os << "**diverged** at t = " << fmt("%.2f", m.diverged_time_s) << " s (" << m.diverged_reason << ")";
+      os << "**diverged** at t = " << fixed(m.diverged_time_s, 2) << " s (" << m.diverged_reason << ")";
     } else {
-      os << "completed, RMS error " << fmt("%.4g", 1e3 * m.rms_error_m) << " mm, max |u| "
-         << fmt("%.4g", m.max_abs_u_V) << " V, total variation of u " << fmt("%.4g", m.total_variation_u_V) << " V";
+      os << "completed, RMS error " << significant(1e3 * m.rms_error_m, 4) << " mm, max |u| "
+         << significant(m.max_abs_u_V, 4) << " V, total variation of u " << significant(m.total_variation_u_V, 4) << " V";
     }
     os << "\n";
   }
-  os << "\nWhy: the true input gain of this plant at rest is b = " << fmt("%.0f", q.b_at_rest_left)
-     << " m/(s^3 V) left of the dead zone and " << fmt("%.0f", q.b_at_rest_right)
-     << " right of it (eq. 3), while the printed controller uses b_hat = " << fmt("%g", s.controller.smc.b_hat)
+  os << "\nWhy: the true input gain of this plant at rest is b = " << fixed(q.b_at_rest_left, 0)
+     << " m/(s^3 V) left of the dead zone and " << fixed(q.b_at_rest_right, 0)
+     << " right of it (eq. 3), while the printed controller uses b_hat = " << significant(s.controller.smc.b_hat, 6)
      << ". Every feedback term of eq. (12) is divided by b_hat, so the loop gain is about "
-     << fmt("%.0f", 0.5 * (q.b_at_rest_left + q.b_at_rest_right) / s.controller.smc.b_hat)
-     << " times what the gains suggest; sampled at " << fmt("%g", s.simulation.control_rate_hz)
+     << fixed(0.5 * (q.b_at_rest_left + q.b_at_rest_right) / s.controller.smc.b_hat, 0)
+     << " times what the gains suggest; sampled at " << significant(s.simulation.control_rate_hz, 6)
      << " Hz, the boundary-layer gain kappa/phi and the lambda terms are far beyond 1/Tc, and the loop "
         "chatters or diverges. The hydraulic mode sits at "
-     << fmt("%.1f", q.omega_h_hz) << " Hz, above the " << fmt("%g", s.simulation.control_rate_hz / 2.0)
+     << fixed(q.omega_h_hz, 1) << " Hz, above the " << significant(s.simulation.control_rate_hz / 2.0, 6)
      << " Hz Nyquist limit of the controller, so it cannot be damped by feedback at this rate.\n\n";
   return os.str();
 }
@@ -96,20 +91,20 @@ std::string tuned_section(const Scenario& literal, const Scenario& s, const std:
   const bool tracks = !gp.diverged && !smc.diverged && gp.rms_error_m < smc.rms_error_m;
   os << "1. *SMC+GPR tracks better than SMC* (Figs. 2a, 3a): "
      << (tracks ? "**reproduced**" : "**not reproduced**") << " — RMS error "
-     << fmt("%.4g", 1e3 * gp.rms_error_m) << " mm with the GP against " << fmt("%.4g", 1e3 * smc.rms_error_m)
-     << " mm without (" << fmt("%.2f", smc.rms_error_m / gp.rms_error_m) << "× lower).\n";
+     << significant(1e3 * gp.rms_error_m, 4) << " mm with the GP against " << significant(1e3 * smc.rms_error_m, 4)
+     << " mm without (" << fixed(smc.rms_error_m / gp.rms_error_m, 2) << "× lower).\n";
   const bool more_effort = gp.rms_u_V > smc.rms_u_V;
   os << "2. *The GP increases the control effort* (Fig. 2b): " << (more_effort ? "**reproduced**" : "**not reproduced**")
-     << " — RMS u " << fmt("%.4g", gp.rms_u_V) << " V with the GP against " << fmt("%.4g", smc.rms_u_V)
-     << " V; total variation " << fmt("%.4g", gp.total_variation_u_V) << " V against "
-     << fmt("%.4g", smc.total_variation_u_V) << " V.\n";
+     << " — RMS u " << significant(gp.rms_u_V, 4) << " V with the GP against " << significant(smc.rms_u_V, 4)
+     << " V; total variation " << significant(gp.total_variation_u_V, 4) << " V against "
+     << significant(smc.total_variation_u_V, 4) << " V.\n";
   os << "3. *An excellent estimate of the disturbance* (Fig. 3b): RMS of d_hat - d = "
-     << fmt("%.4g", gp.rms_disturbance_error) << " m/s^3 (plain SMC's d_hat = 0 gives "
-     << fmt("%.4g", smc.rms_disturbance_error) << ", the RMS of d itself); the ±2 sigma_d band holds the true d on "
-     << fmt("%.1f", 100.0 * gp.two_sigma_coverage) << "% of the ticks (a calibrated band would give about 95%).\n";
+     << significant(gp.rms_disturbance_error, 4) << " m/s^3 (plain SMC's d_hat = 0 gives "
+     << significant(smc.rms_disturbance_error, 4) << ", the RMS of d itself); the ±2 sigma_d band holds the true d on "
+     << fixed(100.0 * gp.two_sigma_coverage, 1) << "% of the ticks (a calibrated band would give about 95%).\n";
   os << "4. Headroom: the oracle compensator (true d at the current state with the held input) reaches "
-     << fmt("%.4g", 1e3 * oracle.rms_error_m) << " mm RMS, "
-     << fmt("%.2f", gp.rms_error_m / oracle.rms_error_m) << "× better than the s-input GP.\n\n";
+     << significant(1e3 * oracle.rms_error_m, 4) << " mm RMS, "
+     << fixed(gp.rms_error_m / oracle.rms_error_m, 2) << "× better than the s-input GP.\n\n";
   return os.str();
 }
 

@@ -4,6 +4,7 @@
 
 #include "command.hpp"
 #include "ehagp/common/field_error.hpp"
+#include "ehagp/common/text.hpp"
 #include "ehagp/io/errors.hpp"
 #include "experiment.hpp"
 #include "interrupt.hpp"
@@ -38,7 +39,7 @@ int exit_code(const std::vector<Metrics>& runs) {
 void report_stops(const std::vector<Metrics>& runs, const std::string& out, bool per_controller) {
   for (const Metrics& m : runs) {
     if (m.diverged) {
-      std::cerr << m.controller << ": diverged at t = " << m.diverged_time_s << " s: " << m.diverged_reason << "\n";
+      std::cerr << m.controller << ": diverged at t = " << shortest_double(m.diverged_time_s) << " s: " << m.diverged_reason << "\n";
     }
     if (m.interrupted) {
       std::cerr << m.controller << ": interrupted after " << m.ticks << " ticks; the log so far is in " << out
@@ -57,17 +58,17 @@ int run(const RunOptions& o) {
     }
   }
   const auto& stop = install_interrupt_handler();
-  const std::vector<Metrics> runs{run_to_dir(s, o.out, stop)};
+  const std::vector<Metrics> runs{run_to_dir(s, o.out, stop, o.scenario.sets)};
   std::cout << metrics_table(runs);
   report_stops(runs, o.out, false);
-  std::cerr << "run: wrote " << o.out << "/log.csv and " << o.out << "/metrics.json\n";
+  std::cerr << "run: wrote " << o.out << "/log.csv, metrics.json and config.toml\n";
   return exit_code(runs);
 }
 
 int compare(const CompareOptions& o) {
   const Scenario s = o.scenario.resolve();
   const auto& stop = install_interrupt_handler();
-  const std::vector<Metrics> runs = compare_to_dir(s, o.out, stop, !o.no_figures, std::cerr);
+  const std::vector<Metrics> runs = compare_to_dir(s, o.out, stop, !o.no_figures, std::cerr, o.scenario.sets);
   std::cout << metrics_table(runs);
   report_stops(runs, o.out, true);
   return exit_code(runs);

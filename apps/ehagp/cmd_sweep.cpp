@@ -9,6 +9,7 @@
 #include <iostream>
 
 #include "command.hpp"
+#include "ehagp/common/text.hpp"
 #include "ehagp/io/atomic_file.hpp"
 #include "ehagp/sweep/merge.hpp"
 #include "ehagp/sweep/sweep_runner.hpp"
@@ -74,10 +75,9 @@ int sweep(const SweepCliOptions& o) {
 
   std::cout << summary_markdown(r.summary);
   if (r.dropped_torn_line) std::cerr << "sweep: dropped the cut-short last line of runs.csv (that run ran again)\n";
-  char rate[96];
-  std::snprintf(rate, sizeof rate, "%.2f s on %u jobs (%.1f runs/s)", r.elapsed_s, r.jobs,
-                r.elapsed_s > 0.0 ? static_cast<double>(r.ran) / r.elapsed_s : 0.0);
-  std::cerr << "sweep: ran " << r.ran << " runs in " << rate;
+  const double rate = r.elapsed_s > 0.0 ? static_cast<double>(r.ran) / r.elapsed_s : 0.0;
+  std::cerr << "sweep: ran " << r.ran << " runs in " << fixed(r.elapsed_s, 2) << " s on " << r.jobs << " jobs ("
+            << fixed(rate, 1) << " runs/s)";
   if (r.resumed > 0) std::cerr << "; " << r.resumed << " were already done";
   std::cerr << "; " << r.summary.diverged << " diverged, " << r.summary.failed << " failed (see the reason column)\n";
   if (r.interrupted) {

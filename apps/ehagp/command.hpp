@@ -25,5 +25,6 @@ void add_sweep_command(CLI::App& app, Action& action);
 void add_sweep_merge_command(CLI::App& app, Action& action);
 void add_fit_gp_command(CLI::App& app, Action& action);
 void add_rig_sim_command(CLI::App& app, Action& action);
+void add_schema_command(CLI::App& app, Action& action);
 
 }  // namespace ehagp::cli

@@ -1,37 +1,39 @@
 #include "experiment.hpp"
 
 #include <cmath>
-#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <sstream>
+#include <string_view>
 
+#include "ehagp/common/text.hpp"
 #include "ehagp/io/run_output.hpp"
 #include "ehagp/scenario/run_scenario.hpp"
 
 namespace ehagp::cli {
 namespace fs = std::filesystem;
 
-Metrics run_to_dir(const Scenario& scenario, const std::string& dir, const std::atomic<bool>& stop) {
+Metrics run_to_dir(const Scenario& scenario, const std::string& dir, const std::atomic<bool>& stop,
+                   const std::vector<std::string>& overrides) {
   scenario.validate();  // before anything is created on disk
-  fs::create_directories(dir);
+  write_run_inputs(dir, scenario);
   // Rows stream to log.csv.partial as the run goes; a stopped or diverged run
   // keeps every finished tick, renamed to log.csv.
   LogCsvWriter log((fs::path(dir) / "log.csv").string());
   Metrics metrics = stream_scenario(scenario, &log, &stop);
   log.commit();
-  write_metrics_json((fs::path(dir) / "metrics.json").string(), metrics);
+  write_metrics_json((fs::path(dir) / "metrics.json").string(), metrics, run_provenance(overrides));
   return metrics;
 }
 
 std::vector<Metrics> compare_to_dir(const Scenario& scenario, const std::string& dir, const std::atomic<bool>& stop,
-                                    bool figures, std::ostream& log) {
+                                    bool figures, std::ostream& log, const std::vector<std::string>& overrides) {
   std::vector<Metrics> out;
   for (const std::string& name : controller_names()) {
     if (stop.load()) break;
     Scenario s = scenario;
     select_controller(s, name);
-    out.push_back(run_to_dir(s, (fs::path(dir) / name).string(), stop));
+    out.push_back(run_to_dir(s, (fs::path(dir) / name).string(), stop, overrides));
   }
   if (figures && !stop.load()) draw_figures(dir, log);
   return out;
@@ -39,34 +41,36 @@ std::vector<Metrics> compare_to_dir(const Scenario& scenario, const std::string&
 
 namespace {
 
-// Four significant digits; "n/a" for a value the run does not have.
-std::string cell(double v) {
-  if (!std::isfinite(v)) return "n/a";
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.4g", v);
-  return buf;
+// The metrics the table shows, in its order; heads, units and scales from visit_metrics.
+constexpr const char* kTableMetrics[] = {"rms_error_m",         "rms_error_after_5s_m",  "max_abs_error_m",
+                                         "rms_u_V",             "total_variation_u_V",   "rms_disturbance_error",
+                                         "two_sigma_coverage"};
+
+// Four significant digits in the metric's shown unit; "n/a" for a value the run does not have.
+std::string cell(const Metrics& m, const char* name) {
+  const double value = metric_number(m, name);
+  return std::isfinite(value) ? significant(value * metric_spec(name).shown_scale, 4) : "n/a";
 }
 
 }  // namespace
 
 std::string metrics_table(const std::vector<Metrics>& runs) {
   std::ostringstream os;
-  os << "| scenario | controller | RMS e (mm) | RMS e after 5 s (mm) | max abs e (mm) | RMS u (V) | TV u (V) | RMS "
-        "d_hat - d | 2 sigma coverage | status |\n";
-  os << "|---|---|---:|---:|---:|---:|---:|---:|---:|---|\n";
-  char buf[512];
+  os << "| scenario | controller |";
+  for (const char* name : kTableMetrics) os << " " << shown_head(metric_spec(name)) << " |";
+  os << " status |\n|---|---|";
+  for (std::size_t i = 0; i < std::size(kTableMetrics); ++i) os << "---:|";
+  os << "---|\n";
   for (const Metrics& m : runs) {
     std::string status = "completed";
     if (m.diverged) {
-      std::snprintf(buf, sizeof buf, "diverged at t = %.2f s", m.diverged_time_s);
-      status = buf;
+      status = "diverged at t = " + fixed(m.diverged_time_s, 2) + " s";
     } else if (m.interrupted) {
       status = "interrupted";
     }
-    os << "| " << m.scenario << " | " << m.controller << " | " << cell(1e3 * m.rms_error_m) << " | "
-       << cell(1e3 * m.rms_error_after_5s_m) << " | " << cell(1e3 * m.max_abs_error_m) << " | " << cell(m.rms_u_V)
-       << " | " << cell(m.total_variation_u_V) << " | " << cell(m.rms_disturbance_error) << " | "
-       << cell(m.two_sigma_coverage) << " | " << status << " |\n";
+    os << "| " << m.scenario << " | " << m.controller << " |";
+    for (const char* name : kTableMetrics) os << " " << cell(m, name) << " |";
+    os << " " << status << " |\n";
   }
   return os.str();
 }

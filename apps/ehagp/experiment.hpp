@@ -12,13 +12,15 @@
 
 namespace ehagp::cli {
 
-// Runs the scenario and writes DIR/log.csv and DIR/metrics.json.
-Metrics run_to_dir(const Scenario& scenario, const std::string& dir, const std::atomic<bool>& stop);
+// Runs the scenario and writes DIR/config.toml, log.schema.json, log.csv and
+// metrics.json (which lists the --set overrides the scenario was made with).
+Metrics run_to_dir(const Scenario& scenario, const std::string& dir, const std::atomic<bool>& stop,
+                   const std::vector<std::string>& overrides = {});
 
 // Runs every controller (smc, smc-gp, smc-oracle) on the scenario into DIR/<controller>/,
 // then draws the figures into DIR when asked and possible.
 std::vector<Metrics> compare_to_dir(const Scenario& scenario, const std::string& dir, const std::atomic<bool>& stop,
-                                    bool figures, std::ostream& log);
+                                    bool figures, std::ostream& log, const std::vector<std::string>& overrides = {});
 
 // A Markdown table of the main metrics, one row per run.
 std::string metrics_table(const std::vector<Metrics>& runs);

@@ -5,6 +5,7 @@
 #include <iostream>
 
 #include "command.hpp"
+#include "ehagp/common/build_info.hpp"
 #include "ehagp/io/config_file.hpp"
 
 namespace {
@@ -14,6 +15,8 @@ using namespace ehagp::cli;
 int run_command_line(int argc, char** argv) {
   CLI::App app{"ehagp: SMC + online GP compensation of an electrohydraulic actuator", "ehagp"};
   app.require_subcommand(1, 1);
+  app.set_version_flag("--version", std::string("ehagp ") + ehagp::build_version() + " (git " +
+                                        ehagp::build_git_describe() + ")");
   Action action;
   add_reproduce_command(app, action);
   add_compare_command(app, action);
@@ -25,6 +28,7 @@ int run_command_line(int argc, char** argv) {
   add_simulate_command(app, action);
   add_params_command(app, action);
   add_config_command(app, action);
+  add_schema_command(app, action);
 
   // CLI11 reports an unknown command only as "a subcommand is required": name it.
   const auto all = [](const CLI::App*) { return true; };
@@ -42,6 +46,8 @@ int run_command_line(int argc, char** argv) {
   }
   try {
     app.parse(argc, argv);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
   } catch (const CLI::CallForHelp& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {

@@ -4,7 +4,7 @@
 #include <string>
 
 #include "ehagp/common/field_error.hpp"
-#include "ehagp/common/number_format.hpp"
+#include "ehagp/common/text.hpp"
 
 namespace ehagp {
 namespace {

@@ -7,6 +7,7 @@
 
 #include "ehagp/common/field_error.hpp"
 #include "ehagp/common/validate.hpp"
+#include "ehagp/control/training_pair.hpp"
 
 namespace ehagp {
 namespace {
@@ -224,11 +225,10 @@ ControlOutput SmcController::step_with_oracle(const TickInput& in, double oracle
 
   // Line 16 of the previous tick: add the pair completed by this sample.
   if (has_previous_) {
-    out.label = observed_jerk(oracle_jerk, dt) - f_hat_prev_ - b_hat_ * u_prev_;  // d = x''' - f_hat - b_hat u, eq. (11)
+    out.label = observed_disturbance(observed_jerk(oracle_jerk, dt), f_hat_prev_, b_hat_, u_prev_);  // eq. (11)
     if (kind == CompensatorKind::kGp && std::isfinite(out.label) &&
-        // With the held-input prior the GP's target is label - mu = label + b_hat u[k-1].
         compensator_->learn({features_prev_.data(), feature_map_.dim()},
-                            held_input_prior ? out.label + b_hat_ * u_prev_ : out.label)) {
+                            gp_target(out.label, u_prev_, held_input_prior ? b_hat_ : 0.0))) {
       out.flags |= kFlagGpRepair;
     }
   }

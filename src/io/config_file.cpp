@@ -10,7 +10,7 @@
 
 #include "ehagp/common/field_error.hpp"
 #include "ehagp/common/name_table.hpp"
-#include "ehagp/common/number_format.hpp"
+#include "ehagp/common/text.hpp"
 #include "ehagp/scenario/scenario_fields.hpp"
 #include "ehagp/io/toml_type_name.hpp"
 
@@ -172,13 +172,6 @@ void apply_table(Scenario& scenario, const toml::table& root, const std::string&
   scenario = std::move(candidate);
 }
 
-// Shortest text that reads back as the same double, always a TOML float.
-std::string format_double(double v) {
-  std::string s = shortest_double(v);
-  if (s.find_first_of(".en") == std::string::npos) s += ".0";
-  return s;
-}
-
 class TomlDumper {
  public:
   template <class T>
@@ -196,17 +189,17 @@ class TomlDumper {
   std::string str() const { return out_.str(); }
 
  private:
-  static std::string format(double v) { return format_double(v); }
+  static std::string format(double v) { return toml_float(v); }
   static std::string format(bool v) { return v ? "true" : "false"; }
   template <class I>
     requires std::is_integral_v<I>
   static std::string format(I v) {
     return std::to_string(v);
   }
-  static std::string format(const std::string& v) { return json_string(v); }  // TOML basic string
+  static std::string format(const std::string& v) { return quote(v); }
   template <Mode E>
   static std::string format(E v) {
-    return json_string(std::string(mode_name(v)));
+    return quote(mode_name(v));
   }
   template <class T>
   static std::string format(const std::vector<T>& v) {

@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "ehagp/control/gp_features.hpp"
+#include "ehagp/control/training_pair.hpp"
 #include "ehagp/io/csv_cells.hpp"
 #include "ehagp/io/errors.hpp"
 
@@ -167,8 +168,8 @@ LoggedGpPairs logged_gp_pairs(const LogTable& table, const std::vector<GpFeature
   const auto dim = static_cast<Eigen::Index>(features.size());
   std::vector<double> x(features.size());
   std::vector<double> flat, labels, truths, held;
-  for (std::size_t k = 1; k < table.rows(); ++k) {
-    const std::size_t j = k - 1;  // the features of the tick before the label
+  for (std::size_t k = kLabelLag; k < table.rows(); ++k) {
+    const std::size_t j = k - kLabelLag;  // the tick whose features go with label k (Algorithm 1 line 16)
     bool finite = std::isfinite(label[k]) && std::isfinite(u[j]);
     for (std::size_t f = 0; f < features.size() && finite; ++f) {
       x[f] = shifted[f] ? (j == 0 ? 0.0 : (*source[f])[j - 1]) : (*source[f])[j];

@@ -1,17 +1,39 @@
 #include "ehagp/io/run_output.hpp"
 
 #include <cmath>
+#include <filesystem>
 #include <stdexcept>
 
+#include "ehagp/common/text.hpp"
 #include "ehagp/io/atomic_file.hpp"
-#include "ehagp/common/number_format.hpp"
+#include "ehagp/io/config_file.hpp"
+#include "ehagp/io/record_schema.hpp"
 
 namespace ehagp {
+namespace {
+
+// The cells of one log row, appended to line with a comma after each.
+struct LogCells {
+  std::string& line;
+  // The label of the first tick does not exist yet: an empty cell, not "nan".
+  void operator()(const FieldSpec&, double v) const {
+    if (std::isfinite(v)) append_shortest_double(line, v);
+    line += ',';
+  }
+  void operator()(const FieldSpec&, std::uint32_t flags) const {
+    line += std::to_string(flags);
+    line += ',';
+  }
+};
+
+}  // namespace
 
 const std::string& log_csv_header() {
-  static const std::string header =
-      "t,x,xdot,xddot,x_hat,xdot_hat,xddot_hat,xd,xd_dot,xd_ddot,xd_dddot,e,s,u,d_hat,sigma_d,d_true,label,"
-      "kappa,phi,flags";
+  static const std::string header = [] {
+    std::string h;
+    for (const std::string& name : log_column_names()) h += (h.empty() ? "" : ",") + name;
+    return h;
+  }();
   return header;
 }
 
@@ -20,20 +42,9 @@ LogCsvWriter::LogCsvWriter(const std::string& path) : file_(path) {
 }
 
 void LogCsvWriter::on_tick(const TickRecord& r) {
-  const ControlOutput& c = r.control;
-  const double values[] = {r.t,          r.x[0],           r.x[1],          r.x[2],     c.x_hat[0],
-                           c.x_hat[1],   c.x_hat[2],       c.ref.position,  c.ref.velocity,
-                           c.ref.acceleration, c.ref.jerk, r.x[0] - c.ref.position, c.s, c.u,
-                           c.d_hat,      c.sigma_d,        r.d_true,        c.label,    c.kappa,
-                           c.phi};
   line_.clear();
-  for (const double v : values) {
-    // The label of the first tick does not exist yet: an empty cell, not "nan".
-    if (std::isfinite(v)) line_ += shortest_double(v);
-    line_ += ',';
-  }
-  line_ += std::to_string(r.flags);
-  line_ += '\n';
+  visit_log_row(r, LogCells{line_});
+  line_.back() = '\n';
   std::ostream& os = file_.stream();
   os << line_;
   if (!os) throw std::runtime_error(file_.path() + ": writing the log failed (disk full?)");
@@ -47,8 +58,16 @@ void write_log_csv(const std::string& path, const RunRecord& record) {
   log.commit();
 }
 
-void write_metrics_json(const std::string& path, const Metrics& metrics) {
-  write_file_atomically(path, metrics_json(metrics));
+void write_metrics_json(const std::string& path, const Metrics& metrics, const RunProvenance& provenance) {
+  write_file_atomically(path, metrics_json(metrics, provenance));
+}
+
+void write_log_schema_json(const std::string& path) { write_file_atomically(path, log_schema_json()); }
+
+void write_run_inputs(const std::string& dir, const Scenario& scenario) {
+  std::filesystem::create_directories(dir);
+  write_file_atomically((std::filesystem::path(dir) / "config.toml").string(), dump_scenario_toml(scenario));
+  write_log_schema_json((std::filesystem::path(dir) / "log.schema.json").string());
 }
 
 }  // namespace ehagp

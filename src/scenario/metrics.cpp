@@ -3,11 +3,29 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <sstream>
+#include <nlohmann/json.hpp>
+#include <stdexcept>
 
-#include "ehagp/common/number_format.hpp"
+#include "ehagp/common/build_info.hpp"
 
 namespace ehagp {
+namespace {
+
+// Finds the number or count named name in visit_metrics.
+struct FindNumber {
+  const std::string& name;
+  const double* number = nullptr;
+  const std::uint64_t* count = nullptr;
+  void operator()(const FieldSpec& f, const double& v) {
+    if (f.name == name) number = &v;
+  }
+  void operator()(const FieldSpec& f, const std::uint64_t& v) {
+    if (f.name == name) count = &v;
+  }
+  void operator()(const FieldSpec&, const auto&) {}  // flags and text
+};
+
+}  // namespace
 
 void MetricsAccumulator::on_tick(const TickRecord& r) {
   const double e = r.x[0] - r.control.ref.position;
@@ -58,7 +76,7 @@ Metrics MetricsAccumulator::finish(const RunStatus& status, const std::string& s
   m.gp_repairs = status.gp_repairs;
   m.saturations = status.saturations;
   m.diverged = status.diverged;
-  m.diverged_time_s = status.diverged_time_s;
+  m.diverged_time_s = status.diverged ? status.diverged_time_s : std::numeric_limits<double>::quiet_NaN();
   m.diverged_reason = status.diverged_reason;
   m.interrupted = status.interrupted;
   m.wall_time_s = status.wall_time_s;
@@ -71,38 +89,36 @@ Metrics compute_metrics(const RunRecord& record, const std::string& scenario, co
   return sums.finish(record.status, scenario, controller);
 }
 
-std::string metrics_json(const Metrics& m) {
-  std::ostringstream os;
-  const auto num = [&](const char* key, double v, bool last = false) {
-    os << "  \"" << key << "\": " << json_number(v) << (last ? "\n" : ",\n");
-  };
-  const auto cnt = [&](const char* key, std::uint64_t v) { os << "  \"" << key << "\": " << v << ",\n"; };
-  os << "{\n";
-  os << "  \"scenario\": " << json_string(m.scenario) << ",\n";
-  os << "  \"controller\": " << json_string(m.controller) << ",\n";
-  num("rms_error_m", m.rms_error_m);
-  num("max_abs_error_m", m.max_abs_error_m);
-  num("rms_error_after_5s_m", m.rms_error_after_5s_m);
-  num("itae", m.itae);
-  num("rms_u_V", m.rms_u_V);
-  num("max_abs_u_V", m.max_abs_u_V);
-  num("total_variation_u_V", m.total_variation_u_V);
-  num("rms_disturbance_error", m.rms_disturbance_error);
-  num("two_sigma_coverage", m.two_sigma_coverage);
-  num("max_kappa", m.max_kappa);
-  cnt("sqrt_clamps", m.sqrt_clamps);
-  cnt("gp_repairs", m.gp_repairs);
-  cnt("saturations", m.saturations);
-  os << "  \"diverged\": " << (m.diverged ? "true" : "false") << ",\n";
-  if (m.diverged) {
-    num("diverged_time_s", m.diverged_time_s);
-    os << "  \"diverged_reason\": " << json_string(m.diverged_reason) << ",\n";
+const FieldSpec& metric_spec(const std::string& name) {
+  static const std::vector<FieldSpec> specs = [] {
+    std::vector<FieldSpec> out;
+    Metrics m;
+    visit_metrics(m, [&](const FieldSpec& f, const auto&) { out.push_back(f); });
+    return out;
+  }();
+  for (const FieldSpec& f : specs) {
+    if (f.name == name) return f;
   }
-  os << "  \"interrupted\": " << (m.interrupted ? "true" : "false") << ",\n";
-  cnt("ticks", m.ticks);
-  num("wall_time_s", m.wall_time_s, true);
-  os << "}\n";
-  return os.str();
+  throw std::out_of_range("no metric is named " + name);
+}
+
+double metric_number(const Metrics& m, const std::string& name) {
+  FindNumber find{name};
+  visit_metrics(m, find);
+  if (find.number != nullptr) return *find.number;
+  if (find.count != nullptr) return static_cast<double>(*find.count);
+  throw std::out_of_range("no metric number or count is named " + name);
+}
+
+RunProvenance run_provenance(std::vector<std::string> overrides) {
+  return {build_version(), build_git_describe(), std::move(overrides)};
+}
+
+std::string metrics_json(const Metrics& m, const RunProvenance& provenance) {
+  nlohmann::ordered_json j;
+  visit_metrics(m, [&](const FieldSpec& f, const auto& value) { j[f.name] = value; });  // NaN is written as null
+  visit_provenance(provenance, [&](const FieldSpec& f, const auto& value) { j[f.name] = value; });
+  return j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
 }
 
 }  // namespace ehagp

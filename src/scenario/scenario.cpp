@@ -5,7 +5,7 @@
 #include <stdexcept>
 
 #include "ehagp/common/field_error.hpp"
-#include "ehagp/common/number_format.hpp"
+#include "ehagp/common/text.hpp"
 #include "ehagp/scenario/rate_design.hpp"
 
 namespace ehagp {

@@ -6,7 +6,7 @@
 #include <stdexcept>
 
 #include "ehagp/common/field_error.hpp"
-#include "ehagp/common/number_format.hpp"
+#include "ehagp/common/text.hpp"
 #include "ehagp/common/validate.hpp"
 
 namespace ehagp {

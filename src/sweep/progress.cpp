@@ -1,7 +1,8 @@
 #include "ehagp/sweep/progress.hpp"
 
 #include <cmath>
-#include <cstdio>
+
+#include "ehagp/common/text.hpp"
 
 namespace ehagp {
 
@@ -13,18 +14,13 @@ std::string progress_line(const SweepProgress& p, std::size_t bar_width) {
   bar.back() = ']';
   bar.replace(1, filled, filled, '#');
   const double rate = p.elapsed_s > 0.0 ? static_cast<double>(p.done) / p.elapsed_s : 0.0;
-  char eta[32] = "ETA -";
+  std::string eta = "ETA -";
   if (rate > 0.0) {
     const double left = static_cast<double>(p.total - p.done) / rate;
-    if (left < 120.0) {
-      std::snprintf(eta, sizeof eta, "ETA %.0f s", left);
-    } else {
-      std::snprintf(eta, sizeof eta, "ETA %.0f min", left / 60.0);
-    }
+    eta = left < 120.0 ? "ETA " + fixed(left, 0) + " s" : "ETA " + fixed(left / 60.0, 0) + " min";
   }
-  char buf[128];
-  std::snprintf(buf, sizeof buf, "  %zu/%zu runs  %.1f runs/s  %s", p.done, p.total, rate, eta);
-  return bar + buf;
+  return bar + "  " + std::to_string(p.done) + "/" + std::to_string(p.total) + " runs  " + fixed(rate, 1) +
+         " runs/s  " + eta;
 }
 
 }  // namespace ehagp

@@ -3,7 +3,7 @@
 #include <charconv>
 #include <cstdio>
 
-#include "ehagp/common/number_format.hpp"
+#include "ehagp/common/text.hpp"
 #include "ehagp/io/config_file.hpp"
 #include "ehagp/sweep/random_draw.hpp"
 #include "ehagp/sweep/scenario_field.hpp"
@@ -32,8 +32,7 @@ AxisValue drawn_value(const RandomAxis& axis, SplitMix64& rng) {
   if (axis.distribution.kind == DistributionKind::kInteger) {
     v.toml = std::to_string(static_cast<std::int64_t>(x));
   } else {
-    v.toml = shortest_double(x);
-    if (v.toml.find_first_of(".en") == std::string::npos) v.toml += ".0";
+    v.toml = toml_float(x);
   }
   v.text = v.toml;
   return v;

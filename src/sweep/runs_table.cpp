@@ -1,11 +1,12 @@
 #include "ehagp/sweep/runs_table.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
 
-#include "ehagp/common/number_format.hpp"
+#include "ehagp/common/text.hpp"
 #include "ehagp/io/errors.hpp"
 #include "ehagp/sweep/csv.hpp"
 
@@ -29,11 +30,25 @@ std::vector<std::string> row_start(const PlannedRun& run, const std::string& sta
 
 }  // namespace
 
+// The runs.csv cells of the metric columns; a non-finite number is an empty cell.
+struct MetricCells {
+  std::vector<std::string>& row;
+  void operator()(const FieldSpec&, const double& v) const { row.push_back(std::isfinite(v) ? shortest_double(v) : ""); }
+  void operator()(const FieldSpec&, const std::uint64_t& v) const { row.push_back(std::to_string(v)); }
+  void operator()(const FieldSpec&, const auto&) const {}  // flags and text are not columns
+};
+
+bool is_column(const FieldSpec& f) { return f.format == FieldFormat::kNumber || f.format == FieldFormat::kCount; }
+
 const std::vector<std::string>& metric_columns() {
-  static const std::vector<std::string> kColumns{
-      "rms_error_m", "max_abs_error_m", "rms_error_after_5s_m", "itae", "rms_u_V", "max_abs_u_V",
-      "total_variation_u_V", "rms_disturbance_error", "two_sigma_coverage", "max_kappa", "sqrt_clamps",
-      "gp_repairs", "saturations", "diverged_time_s", "ticks", "wall_time_s"};
+  static const std::vector<std::string> kColumns = [] {
+    std::vector<std::string> out;
+    const Metrics m;
+    visit_metrics(m, [&](const FieldSpec& f, const auto&) {
+      if (is_column(f)) out.emplace_back(f.name);
+    });
+    return out;
+  }();
   return kColumns;
 }
 
@@ -61,14 +76,7 @@ std::vector<std::string> run_row(const PlannedRun& run, const Metrics& m) {
   std::string reason;
   if (m.diverged) reason = "diverged at t = " + shortest_double(m.diverged_time_s) + " s: " + m.diverged_reason;
   std::vector<std::string> row = row_start(run, m.diverged ? "diverged" : "ok", reason);
-  for (const double v : {m.rms_error_m, m.max_abs_error_m, m.rms_error_after_5s_m, m.itae, m.rms_u_V, m.max_abs_u_V,
-                         m.total_variation_u_V, m.rms_disturbance_error, m.two_sigma_coverage, m.max_kappa}) {
-    row.push_back(shortest_double(v));
-  }
-  for (const std::uint64_t v : {m.sqrt_clamps, m.gp_repairs, m.saturations}) row.push_back(std::to_string(v));
-  row.push_back(m.diverged ? shortest_double(m.diverged_time_s) : "");
-  row.push_back(std::to_string(m.ticks));
-  row.push_back(shortest_double(m.wall_time_s));
+  visit_metrics(m, MetricCells{row});
   return row;
 }
 

@@ -2,11 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <sstream>
+#include <string_view>
 
-#include "ehagp/common/number_format.hpp"
+#include "ehagp/common/text.hpp"
 
 namespace ehagp {
 namespace {
@@ -56,49 +57,54 @@ class GroupBuilder {
   std::vector<std::vector<double>> values_;
 };
 
-std::string group_json(const GroupSummary& g, const std::string& indent) {
-  std::ostringstream os;
+using Json = nlohmann::ordered_json;
+
+Json group_json(const GroupSummary& g) {
   const double share = g.runs > 0 ? static_cast<double>(g.diverged) / static_cast<double>(g.runs) : 0.0;
-  os << indent << "{\"controller\": " << json_string(g.controller) << ", \"grid\": {";
-  for (std::size_t i = 0; i < g.grid.size(); ++i) {
-    os << (i ? ", " : "") << json_string(g.grid[i].first) << ": " << json_string(g.grid[i].second);
-  }
-  os << "}, \"runs\": " << g.runs << ", \"ok\": " << g.ok << ", \"diverged\": " << g.diverged
-     << ", \"failed\": " << g.failed << ", \"share_diverged\": " << json_number(share) << ",\n"
-     << indent << " \"metrics\": {\n";
-  for (std::size_t i = 0; i < g.metrics.size(); ++i) {
-    const MetricStats& m = g.metrics[i];
-    os << indent << "  " << json_string(m.metric) << ": {\"n\": " << m.n;
+  Json grid = Json::object();
+  for (const auto& [axis, value] : g.grid) grid[axis] = value;
+  Json metrics = Json::object();
+  for (const MetricStats& m : g.metrics) {
+    Json s{{"n", m.n}};
     if (m.n > 0) {
-      os << ", \"mean\": " << json_number(m.mean) << ", \"std\": " << json_number(m.std)
-         << ", \"median\": " << json_number(m.median) << ", \"p5\": " << json_number(m.p5)
-         << ", \"p95\": " << json_number(m.p95);
+      s["mean"] = m.mean;
+      s["std"] = m.std;
+      s["median"] = m.median;
+      s["p5"] = m.p5;
+      s["p95"] = m.p95;
     }
-    os << "}" << (i + 1 < g.metrics.size() ? ",\n" : "\n");
+    metrics[m.metric] = std::move(s);
   }
-  os << indent << " }}";
-  return os.str();
+  return Json{{"controller", g.controller}, {"grid", std::move(grid)}, {"runs", g.runs}, {"ok", g.ok},
+              {"diverged", g.diverged}, {"failed", g.failed}, {"share_diverged", share},
+              {"metrics", std::move(metrics)}};
 }
 
-std::string groups_json(const std::vector<GroupSummary>& groups) {
-  std::string s = "[";
-  for (std::size_t i = 0; i < groups.size(); ++i) {
-    s += i ? ",\n" : "\n";
-    s += group_json(groups[i], "    ");
-  }
-  return s + (groups.empty() ? "]" : "\n  ]");
+Json groups_json(const std::vector<GroupSummary>& groups) {
+  Json out = Json::array();
+  for (const GroupSummary& g : groups) out.push_back(group_json(g));
+  return out;
 }
 
-std::string names_json(const std::vector<std::string>& names) {
-  std::string s = "[";
-  for (std::size_t i = 0; i < names.size(); ++i) s += (i ? ", " : "") + json_string(names[i]);
-  return s + "]";
-}
+// One statistic of a metric in the Markdown table: "label stat (unit)", the
+// value in the metric's shown unit to 4 significant digits.
+struct StatColumn {
+  const char* metric;
+  const char* stat;
+  bool with_unit;
+};
+constexpr StatColumn kStatColumns[] = {
+    {"rms_error_m", "mean", true},     {"rms_error_m", "std", false}, {"rms_error_m", "median", false},
+    {"rms_error_m", "p5", false},      {"rms_error_m", "p95", false}, {"max_abs_error_m", "p95", true},
+    {"rms_u_V", "mean", true},
+};
 
-std::string fmt(double v, double scale) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.4g", v * scale);
-  return buf;
+double stat_value(const MetricStats& m, std::string_view stat) {
+  if (stat == "mean") return m.mean;
+  if (stat == "std") return m.std;
+  if (stat == "median") return m.median;
+  if (stat == "p5") return m.p5;
+  return m.p95;
 }
 
 const MetricStats& stats_of(const GroupSummary& g, const std::string& metric) {
@@ -109,27 +115,31 @@ std::string markdown_table(const std::vector<GroupSummary>& groups, const std::v
   std::ostringstream os;
   os << "|";
   for (const std::string& a : grid_axes) os << " " << a << " |";
-  os << " controller | runs | diverged | failed | RMS e mean (mm) | RMS e std | RMS e median | RMS e p5 | RMS e p95 |"
-        " max abs e p95 (mm) | RMS u mean (V) |\n|";
+  os << " controller | runs | diverged | failed |";
+  for (const StatColumn& c : kStatColumns) {
+    const FieldSpec& f = metric_spec(c.metric);
+    os << " " << f.label << " " << c.stat << (c.with_unit ? std::string(" (") + f.shown_unit + ")" : "") << " |";
+  }
+  os << "\n|";
   for (std::size_t i = 0; i < grid_axes.size(); ++i) os << "---:|";
-  os << "---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+  os << "---|---:|---:|---:|";
+  for (std::size_t i = 0; i < std::size(kStatColumns); ++i) os << "---:|";
+  os << "\n";
   for (const GroupSummary& g : groups) {
     os << "|";
     for (const auto& kv : g.grid) os << " " << kv.second << " |";
     const double share = g.runs > 0 ? 100.0 * static_cast<double>(g.diverged) / static_cast<double>(g.runs) : 0.0;
-    char div[32];
-    std::snprintf(div, sizeof div, "%.1f%%", share);
-    os << " " << g.controller << " | " << g.runs << " | " << div << " | " << g.failed << " |";
-    const MetricStats& e = stats_of(g, "rms_error_m");
-    const MetricStats& emax = stats_of(g, "max_abs_error_m");
-    const MetricStats& u = stats_of(g, "rms_u_V");
-    if (e.n == 0) {
-      os << " - | - | - | - | - | - | - |\n";
+    os << " " << g.controller << " | " << g.runs << " | " << fixed(share, 1) << "% | " << g.failed << " |";
+    if (stats_of(g, "rms_error_m").n == 0) {
+      for (std::size_t i = 0; i < std::size(kStatColumns); ++i) os << " - |";
+      os << "\n";
       continue;
     }
-    os << " " << fmt(e.mean, 1e3) << " | " << fmt(e.std, 1e3) << " | " << fmt(e.median, 1e3) << " | "
-       << fmt(e.p5, 1e3) << " | " << fmt(e.p95, 1e3) << " | " << fmt(emax.p95, 1e3) << " | " << fmt(u.mean, 1.0)
-       << " |\n";
+    for (const StatColumn& c : kStatColumns) {
+      const MetricStats& m = stats_of(g, c.metric);
+      os << " " << significant(stat_value(m, c.stat) * metric_spec(c.metric).shown_scale, 4) << " |";
+    }
+    os << "\n";
   }
   return os.str();
 }
@@ -170,7 +180,7 @@ SweepSummary summarize(const RunsTable& input) {
   }
   std::vector<std::pair<std::string, std::size_t>> metrics;
   for (const std::string& m : metric_columns()) {
-    if (m != "diverged_time_s") metrics.emplace_back(m, table.column(m));
+    if (metric_spec(m).summarized) metrics.emplace_back(m, table.column(m));
   }
   const std::size_t controller_col = table.column("controller");
   const std::size_t status_col = table.column("status");
@@ -202,14 +212,17 @@ SweepSummary summarize(const RunsTable& input) {
 }
 
 std::string summary_json(const SweepSummary& s) {
-  std::ostringstream os;
   const double share = s.runs > 0 ? static_cast<double>(s.diverged) / static_cast<double>(s.runs) : 0.0;
-  os << "{\n  \"runs\": " << s.runs << ",\n  \"ok\": " << s.ok << ",\n  \"diverged\": " << s.diverged
-     << ",\n  \"failed\": " << s.failed << ",\n  \"share_diverged\": " << json_number(share)
-     << ",\n  \"grid_axes\": " << names_json(s.grid_axes) << ",\n  \"random_axes\": " << names_json(s.random_axes)
-     << ",\n  \"by_controller\": " << groups_json(s.by_controller)
-     << ",\n  \"by_grid_point\": " << groups_json(s.by_grid_point) << "\n}\n";
-  return os.str();
+  const Json j{{"runs", s.runs},
+               {"ok", s.ok},
+               {"diverged", s.diverged},
+               {"failed", s.failed},
+               {"share_diverged", share},
+               {"grid_axes", s.grid_axes},
+               {"random_axes", s.random_axes},
+               {"by_controller", groups_json(s.by_controller)},
+               {"by_grid_point", groups_json(s.by_grid_point)}};
+  return j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
 }
 
 std::string summary_markdown(const SweepSummary& s) {

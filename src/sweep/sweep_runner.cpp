@@ -19,6 +19,13 @@ namespace {
 
 namespace fs = std::filesystem;
 
+// The run's axis settings as --set arguments, section.key=value.
+std::vector<std::string> settings_of(const PlannedRun& run) {
+  std::vector<std::string> out;
+  for (const AxisSetting& s : run.settings) out.push_back(s.key + "=" + s.value.toml);
+  return out;
+}
+
 // The row of one run, or nothing when the stop flag cut it short.
 std::vector<std::string> execute(const SweepSpec& spec, const PlannedRun& run, const SweepOptions& options,
                                  const std::atomic<bool>* stop) {
@@ -37,7 +44,8 @@ std::vector<std::string> execute(const SweepSpec& spec, const PlannedRun& run, c
         metrics = stream_scenario(scenario, &log, stop);
         if (!metrics.interrupted) {
           log.commit();
-          write_metrics_json((dir / "metrics.json").string(), metrics);
+          write_run_inputs(dir.string(), scenario);  // after the run: a cut-short run leaves an empty folder
+          write_metrics_json((dir / "metrics.json").string(), metrics, run_provenance(settings_of(run)));
         }
       }
       std::error_code ignored;

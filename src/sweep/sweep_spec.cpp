@@ -9,7 +9,7 @@
 #include <sstream>
 #include <toml++/toml.h>
 
-#include "ehagp/common/number_format.hpp"
+#include "ehagp/common/text.hpp"
 #include "ehagp/io/config_file.hpp"
 #include "ehagp/io/toml_type_name.hpp"
 #include "ehagp/sweep/scenario_field.hpp"
@@ -89,12 +89,10 @@ class SpecParser {
     if (const auto i = n.value_exact<std::int64_t>()) return std::to_string(*i);
     if (const auto d = n.value_exact<double>()) {
       if (!std::isfinite(*d)) fail(n, name, "= " + shortest_double(*d) + " is not allowed: it must be finite");
-      std::string s = shortest_double(*d);
-      if (s.find_first_of(".e") == std::string::npos) s += ".0";
-      return s;
+      return toml_float(*d);
     }
     if (const auto b = n.value_exact<bool>()) return *b ? "true" : "false";
-    if (const auto s = n.value_exact<std::string>()) return json_string(*s);
+    if (const auto s = n.value_exact<std::string>()) return quote(*s);
     if (const toml::array* arr = n.as_array()) {
       std::string s = "[";
       for (std::size_t i = 0; i < arr->size(); ++i) {

@@ -441,4 +441,77 @@ TEST_F(CliTest, SigintDuringALongSimulateExits130AndKeepsTheRowsDone) {
       << slurp(err);
 }
 
+// ---------------------------------------------------------------------------
+// Provenance (issue 12): every run folder holds its effective configuration.
+
+// run --set ... writes config.toml; run --config that file repeats the run bit
+// for bit (log.csv byte-identical), and metrics.json names the build and the overrides.
+TEST_F(CliTest, ConfigTomlOfARunRepeatsItBitForBit) {
+  CliResult r = run("run --scenario cobem2019-noise --controller smc-gp --set gp.window=12 "
+                    "--set sensor.seed=7 --set simulation.duration_s=5 --out first");
+  ASSERT_EQ(r.code, 0) << r.err;
+  ASSERT_TRUE(fs::exists(work_ / "first" / "config.toml"));
+  r = run("run --config first/config.toml --out again");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const std::string log = slurp(work_ / "first" / "log.csv");
+  EXPECT_EQ(lines_of(log).size(), 1U + 501U);
+  EXPECT_TRUE(log == slurp(work_ / "again" / "log.csv")) << "the rerun from config.toml differs";
+  EXPECT_EQ(slurp(work_ / "first" / "config.toml"), slurp(work_ / "again" / "config.toml"));
+
+  const std::string json = slurp(work_ / "first" / "metrics.json");
+  EXPECT_NE(json.find("\"overrides\": [\n    \"gp.window=12\",\n    \"sensor.seed=7\",\n"
+                      "    \"simulation.duration_s=5\"\n  ]"),
+            std::string::npos)
+      << json;
+  EXPECT_NE(json.find("\"version\": \""), std::string::npos) << json;
+  EXPECT_NE(json.find("\"git\": \""), std::string::npos) << json;
+  EXPECT_NE(slurp(work_ / "again" / "metrics.json").find("\"overrides\": []"), std::string::npos);
+}
+
+TEST_F(CliTest, CompareWritesAConfigPerController) {
+  const CliResult r = run("compare --scenario cobem2019-tuned --set simulation.duration_s=1 --out cmp --no-figures");
+  ASSERT_EQ(r.code, 0) << r.err;
+  for (const char* c : {"smc", "smc-gp", "smc-oracle"}) {
+    const std::string config = slurp(work_ / "cmp" / c / "config.toml");
+    EXPECT_NE(config.find("duration_s = 1.0"), std::string::npos) << c;
+    EXPECT_TRUE(fs::exists(work_ / "cmp" / c / "log.schema.json")) << c;
+  }
+  EXPECT_NE(slurp(work_ / "cmp" / "smc" / "config.toml").find("compensator = \"none\""), std::string::npos);
+  EXPECT_NE(slurp(work_ / "cmp" / "smc-oracle" / "config.toml").find("compensator = \"oracle\""), std::string::npos);
+}
+
+TEST_F(CliTest, VersionNamesTheVersionAndTheGitDescribe) {
+  const CliResult r = run("--version");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_TRUE(std::regex_match(r.out, std::regex("ehagp [0-9]+\\.[0-9]+\\.[0-9]+ \\(git [^ )]+\\)\n"))) << r.out;
+}
+
+// fit-gp DIR/log.csv takes gp.prior_mean and b_hat from DIR/config.toml: the
+// same fit as with the flags typed by hand (b_hat = 380 in cobem2019-tuned).
+TEST_F(CliTest, FitGpReadsPriorMeanAndBHatFromTheRunsConfig) {
+  CliResult r = run("run --scenario cobem2019-tuned --controller smc-gp --set gp.prior_mean=held-input "
+                    "--set simulation.duration_s=10 --out held");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const CliResult from_config = run("fit-gp held/log.csv --max-points 200 --restarts 2");
+  ASSERT_EQ(from_config.code, 0) << from_config.err;
+  EXPECT_NE(from_config.err.find("prior mean held-input, b_hat 380 from held/config.toml"), std::string::npos)
+      << from_config.err;
+  const CliResult by_hand = run("fit-gp held/log.csv --max-points 200 --restarts 2 --prior-mean held-input --b-hat 380");
+  ASSERT_EQ(by_hand.code, 0) << by_hand.err;
+  EXPECT_EQ(from_config.out, by_hand.out);
+  // A flag still wins over the file.
+  const CliResult zero = run("fit-gp held/log.csv --max-points 200 --restarts 2 --prior-mean zero");
+  ASSERT_EQ(zero.code, 0) << zero.err;
+  EXPECT_NE(zero.out.find("prior_mean = \"zero\""), std::string::npos) << zero.out;
+}
+
+// `ehagp schema --json` prints both schemas (tests/sweep/record_schema_test.cpp checks their order).
+TEST_F(CliTest, SchemaJsonListsTheMetricsAndTheLogColumns) {
+  const CliResult r = run("schema --json");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("\"name\": \"rms_error_m\""), std::string::npos);
+  EXPECT_NE(r.out.find("\"name\": \"d_true\""), std::string::npos);
+  EXPECT_EQ(run("schema").code, 2);  // --json is the only form
+}
+
 }  // namespace

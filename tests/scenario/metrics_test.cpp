@@ -164,8 +164,8 @@ TEST(MetricsJson, NonFiniteNumbersAreNull) {
   EXPECT_NE(json.find("\"rms_error_m\": null"), std::string::npos) << json;
   EXPECT_NE(json.find("\"wall_time_s\": null"), std::string::npos) << json;
   EXPECT_NE(json.find("\"diverged_time_s\": null"), std::string::npos) << json;
-  // Strings are escaped: no raw newline inside the scenario name.
-  EXPECT_NE(json.find("\"scenario\": \"nan \\\"inf\\\"\\u000a\""), std::string::npos) << json;
+  // Strings are escaped (nlohmann-json writes a newline as \n): no raw newline inside the scenario name.
+  EXPECT_NE(json.find("\"scenario\": \"nan \\\"inf\\\"\\n\""), std::string::npos) << json;
 }
 
 TEST(MetricsJson, FromARecordWithNonFiniteSignals) {

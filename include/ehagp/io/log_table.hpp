@@ -4,7 +4,7 @@
 //
 // The table: a header of distinct column names, then one row per controller
 // tick with one cell per column. A cell is a number (decimal, or nan/inf/-inf
-// as number_format.hpp writes them) or empty, a missing value read as NaN
+// as text.hpp writes them) or empty, a missing value read as NaN
 // (the label of row 0). Anything else is an InputError naming file:line and
 // the column: a missing requested column, a short or long row, a non-numeric
 // cell, a NUL byte. Only the requested columns are kept in memory.

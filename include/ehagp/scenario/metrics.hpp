@@ -1,10 +1,16 @@
 #pragma once
 // Metrics of one run, accumulated from its rows as they stream out of the loop
-// (constant memory, whatever the run's length), and their JSON form
-// (metrics.json; keys in SI units).
+// (constant memory, whatever the run's length), their schema (visit_metrics:
+// the one list of names, units and formats that metrics.json, runs.csv,
+// summary.json, the Markdown tables, `ehagp schema` and the tools/ scripts
+// walk), and their JSON form (metrics.json; SI units).
 
 #include <cstdint>
 #include <string>
+#include <type_traits>
+#include <vector>
+
+#include "ehagp/common/field_spec.hpp"
 
 #include "ehagp/sim/run_record.hpp"
 #include "ehagp/sim/tick_sink.hpp"
@@ -28,12 +34,70 @@ struct Metrics {
   std::uint64_t gp_repairs = 0;
   std::uint64_t saturations = 0;
   bool diverged = false;
-  double diverged_time_s = 0.0;
+  double diverged_time_s = 0.0;        // NaN unless diverged
   std::string diverged_reason;
   bool interrupted = false;
   std::uint64_t ticks = 0;
   double wall_time_s = 0.0;
 };
+
+// The schema of Metrics: v(const FieldSpec&, member&) for every field, in the
+// order of metrics.json and of runs.csv's metric columns. M is Metrics or
+// const Metrics. Adding a metric: a member above, one line here, and its sum in
+// MetricsAccumulator.
+template <class M, class Visitor>
+  requires std::is_same_v<std::remove_const_t<M>, Metrics>
+void visit_metrics(M& m, Visitor&& v) {
+  using F = FieldFormat;
+  v(FieldSpec{.name = "scenario", .format = F::kText, .doc = "name of the scenario run"}, m.scenario);
+  v(FieldSpec{.name = "controller", .format = F::kText, .doc = "smc | smc-gp | smc-oracle"}, m.controller);
+  v(FieldSpec{.name = "rms_error_m", .unit = "m", .doc = "RMS of e = x - x_d (true position)", .label = "RMS e",
+              .shown_unit = "mm", .shown_scale = 1e3},
+    m.rms_error_m);
+  v(FieldSpec{.name = "max_abs_error_m", .unit = "m", .doc = "max |e|", .label = "max abs e", .shown_unit = "mm",
+              .shown_scale = 1e3},
+    m.max_abs_error_m);
+  v(FieldSpec{.name = "rms_error_after_5s_m", .unit = "m", .doc = "RMS of e after t = 5 s; null if the run ended before",
+              .label = "RMS e after 5 s", .shown_unit = "mm", .shown_scale = 1e3},
+    m.rms_error_after_5s_m);
+  v(FieldSpec{.name = "itae", .unit = "m s^2", .doc = "integral of t |e| dt"}, m.itae);
+  v(FieldSpec{.name = "rms_u_V", .unit = "V", .doc = "RMS of the control voltage u", .label = "RMS u", .shown_unit = "V"},
+    m.rms_u_V);
+  v(FieldSpec{.name = "max_abs_u_V", .unit = "V", .doc = "max |u|", .label = "max abs u", .shown_unit = "V"},
+    m.max_abs_u_V);
+  v(FieldSpec{.name = "total_variation_u_V", .unit = "V", .doc = "sum of |u_k - u_(k-1)|", .label = "TV u",
+              .shown_unit = "V"},
+    m.total_variation_u_V);
+  v(FieldSpec{.name = "rms_disturbance_error", .unit = "m/s^3", .doc = "RMS of d_hat - d_true",
+              .label = "RMS d_hat - d"},
+    m.rms_disturbance_error);
+  v(FieldSpec{.name = "two_sigma_coverage", .unit = "1", .doc = "share of ticks with |d_true - d_hat| <= 2 sigma_d",
+              .label = "2 sigma coverage"},
+    m.two_sigma_coverage);
+  v(FieldSpec{.name = "max_kappa", .unit = "m/s^3", .doc = "max of the switching gain kappa_k"}, m.max_kappa);
+  v(FieldSpec{.name = "sqrt_clamps", .unit = "1", .format = F::kCount, .doc = "ticks the plant clamped sqrt(Ps - sgn PL)"},
+    m.sqrt_clamps);
+  v(FieldSpec{.name = "gp_repairs", .unit = "1", .format = F::kCount, .doc = "ticks whose GP pair was repaired or rejected"},
+    m.gp_repairs);
+  v(FieldSpec{.name = "saturations", .unit = "1", .format = F::kCount, .doc = "ticks u was saturated at u_max_V"},
+    m.saturations);
+  v(FieldSpec{.name = "diverged", .format = F::kFlag, .doc = "the run crossed a divergence bound"}, m.diverged);
+  v(FieldSpec{.name = "diverged_time_s", .unit = "s", .doc = "time of the divergence; null unless diverged",
+              .summarized = false},
+    m.diverged_time_s);
+  v(FieldSpec{.name = "diverged_reason", .format = F::kText, .doc = "the bound crossed; empty unless diverged"},
+    m.diverged_reason);
+  v(FieldSpec{.name = "interrupted", .format = F::kFlag, .doc = "stopped by a signal; the metrics cover the ticks done"},
+    m.interrupted);
+  v(FieldSpec{.name = "ticks", .unit = "1", .format = F::kCount, .doc = "controller ticks run"}, m.ticks);
+  v(FieldSpec{.name = "wall_time_s", .unit = "s", .doc = "wall-clock time of the run"}, m.wall_time_s);
+}
+
+// The spec of the metric named name; throws std::out_of_range naming it.
+const FieldSpec& metric_spec(const std::string& name);
+// The value of the number or count named name; throws std::out_of_range if no
+// such number or count exists.
+double metric_number(const Metrics& m, const std::string& name);
 
 // Sums over the rows of one run, fed one tick at a time.
 class MetricsAccumulator final : public TickSink {
@@ -55,7 +119,29 @@ class MetricsAccumulator final : public TickSink {
 // The metrics of a run kept in memory.
 Metrics compute_metrics(const RunRecord& record, const std::string& scenario, const std::string& controller);
 
-// One JSON object; a non-finite number is written as null, never as NaN.
-std::string metrics_json(const Metrics& m);
+// What a run folder records beside the metrics: the build and the --set overrides.
+struct RunProvenance {
+  std::string version;                 // the project's version (CMake)
+  std::string git;                     // `git describe` of the build at configure time, or "unknown"
+  std::vector<std::string> overrides;  // the --set arguments, in order
+};
+
+// The schema of RunProvenance (the keys metrics.json ends with), as visit_metrics.
+template <class P, class Visitor>
+  requires std::is_same_v<std::remove_const_t<P>, RunProvenance>
+void visit_provenance(P& p, Visitor&& v) {
+  v(FieldSpec{.name = "version", .format = FieldFormat::kText, .doc = "the project's version"}, p.version);
+  v(FieldSpec{.name = "git", .format = FieldFormat::kText, .doc = "git describe of the build, or unknown"}, p.git);
+  v(FieldSpec{.name = "overrides", .format = FieldFormat::kTextList, .doc = "the --set arguments, in order"},
+    p.overrides);
+}
+
+// The provenance of this build with these overrides.
+RunProvenance run_provenance(std::vector<std::string> overrides = {});
+
+// metrics.json: one JSON object, the fields of visit_metrics in its order, then
+// version, git and overrides; a non-finite number is written as null, never as
+// NaN; numbers in their shortest round-trip form.
+std::string metrics_json(const Metrics& m, const RunProvenance& provenance = run_provenance());
 
 }  // namespace ehagp

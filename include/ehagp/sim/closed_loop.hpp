@@ -1,7 +1,19 @@
 #pragma once
 // The multi-rate loop, the only place where plant and controller meet
-// (DESIGN.md, "One controller tick"): sample y, controller step, hold u for
-// m plant steps, record. The controller is never called inside integrator stages.
+// (docs/architecture.md, "One controller tick"). Tc = 1 / control_rate_hz,
+// m = sim_rate_hz / control_rate_hz plant steps per tick; for k = 0, 1, ...:
+//   1. stop if *stop is set (the status says interrupted);
+//   2. t = k Tc; the row starts with t and the true state x(t);
+//   3. sample y = x_1(t) + noise, quantized (PositionSensor);
+//   4. u_k = controller.step(t, y): differentiators, x_d, s of eq. (10), the
+//      GP pair of the previous tick (Algorithm 1 line 16, control/training_pair.hpp),
+//      d_hat, sigma_d, kappa (lines 9-12), the control law eq. (12);
+//   5. d_true of eq. (11) at (x, u_k), for comparison only;
+//   6. unless a divergence bound is crossed or k is the last tick, hold u_k for
+//      m plant steps (RK4 or CVODE); the controller is never called inside
+//      integrator stages;
+//   7. a crossed bound ends the run, this row the last (kFlagDiverged);
+//   8. the row goes to the sink.
 
 #include <atomic>
 

@@ -1,0 +1,24 @@
+#pragma once
+// The schemas of the run's records as JSON, for the files beside the data and
+// for `ehagp schema --json`: every field's name, unit, format and doc, in the
+// order of visit_metrics (scenario/metrics.hpp) and visit_log_row
+// (sim/run_record.hpp). tools/ scripts read this instead of a field list.
+
+#include <string>
+#include <vector>
+
+namespace ehagp {
+
+// The column names of log.csv, in order (its header).
+const std::vector<std::string>& log_column_names();
+// The metric names of metrics.json, in order (without the provenance keys).
+const std::vector<std::string>& metric_names();
+// The provenance keys metrics.json ends with, in order: version, git, overrides.
+const std::vector<std::string>& provenance_names();
+
+// log.schema.json, written beside every log.csv: {"record": "log", "fields": [...]}.
+std::string log_schema_json();
+// `ehagp schema --json`: {"version", "git", "metrics": [...], "provenance": [...], "log": [...]}.
+std::string schema_json();
+
+}  // namespace ehagp
