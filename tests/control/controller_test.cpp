@@ -135,7 +135,7 @@ TEST(SmcController, SampledBoundaryLayerKeepsPhiWhenLarger) {
 // is capped at omega_s whatever the period (kappa = 6.5 on the first GP tick).
 TEST(SmcController, BandwidthBoundaryLayerCapsTheSlidingPoleAtOmegaS) {
   ControllerParams p = base_params("gp");
-  p.smc.boundary_layer = "bandwidth";
+  p.smc.boundary_layer = BoundaryLayer::kBandwidth;
   p.smc.sliding_bandwidth_rad_s = 2.0;  // kappa / omega_s = 3.25 > phi = 0.8
   SmcController c(p, TrajectoryParams{}, kTc);
   const double t = 3.0, y = 0.041;
