@@ -4,7 +4,7 @@
 #include <iostream>
 
 #include "command.hpp"
-#include "ehagp/common/number_format.hpp"
+#include "ehagp/common/text.hpp"
 #include "ehagp/ident/excitation.hpp"
 #include "ehagp/io/atomic_file.hpp"
 

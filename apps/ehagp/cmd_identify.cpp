@@ -13,7 +13,7 @@
 #include <sstream>
 
 #include "command.hpp"
-#include "ehagp/common/number_format.hpp"
+#include "ehagp/common/text.hpp"
 #include "ehagp/ident/experiment.hpp"
 #include "ehagp/ident/identified_model.hpp"
 #include "ehagp/ident/linear_estimate.hpp"
@@ -37,13 +37,6 @@ struct IdentifyOptions {
   double validation_fraction = 0.3;
 };
 
-// A TOML float that reads back as the same double.
-std::string toml_double(double v) {
-  std::string s = shortest_double(v);
-  if (s.find_first_of(".en") == std::string::npos) s += ".0";
-  return s;
-}
-
 std::string plant_toml(const OutputErrorFit& fit, const LinearCoefficients& a, const IdentifyOptions& o,
                        double validation_fraction, std::size_t rows) {
   std::ostringstream os;
@@ -52,23 +45,23 @@ std::string plant_toml(const OutputErrorFit& fit, const LinearCoefficients& a, c
   os << "[plant]\n";
   EhaParams plant = fit.plant;
   auto writer = [&os](const char*, const char* key, double& member, const char* doc) {
-    os << key << " = " << toml_double(member) << "  # " << doc << "\n";
+    os << key << " = " << toml_float(member) << "  # " << doc << "\n";
   };
   visit_plant_fields("plant", plant, writer);
   const IdentifiedModel& m = fit.model;
   const double values[] = {m.a1, m.a2, m.b_left, m.b_right, m.deadzone_left_V, m.deadzone_right_V};
   os << "\n[identified]\n";
-  os << "a0 = " << toml_double(a.a0) << "  # 1/s^3, not identifiable: set by the documented K and Ctp\n";
-  for (std::size_t i = 0; i < kFittedNames.size(); ++i) os << kFittedNames[i] << " = " << toml_double(values[i]) << "\n";
-  os << "omega_h_hz = " << toml_double(fit.omega_h_hz) << "\n";
+  os << "a0 = " << toml_float(a.a0) << "  # 1/s^3, not identifiable: set by the documented K and Ctp\n";
+  for (std::size_t i = 0; i < kFittedNames.size(); ++i) os << kFittedNames[i] << " = " << toml_float(values[i]) << "\n";
+  os << "omega_h_hz = " << toml_float(fit.omega_h_hz) << "\n";
   for (std::size_t i = 0; i < kFittedNames.size(); ++i) {
-    os << kFittedNames[i] << "_ci95 = " << toml_double(fit.ci95[i]) << "\n";
+    os << kFittedNames[i] << "_ci95 = " << toml_float(fit.ci95[i]) << "\n";
   }
-  os << "omega_h_hz_ci95 = " << toml_double(fit.omega_h_ci95_hz) << "\n";
-  os << "nrmse = " << toml_double(fit.validation.nrmse) << "  # validation part\n";
-  os << "vaf_percent = " << toml_double(fit.validation.vaf_percent) << "\n";
-  os << "residual_std_m = " << toml_double(fit.residual_std_m) << "\n";
-  os << "validation_fraction = " << toml_double(validation_fraction) << "\n";
+  os << "omega_h_hz_ci95 = " << toml_float(fit.omega_h_ci95_hz) << "\n";
+  os << "nrmse = " << toml_float(fit.validation.nrmse) << "  # validation part\n";
+  os << "vaf_percent = " << toml_float(fit.validation.vaf_percent) << "\n";
+  os << "residual_std_m = " << toml_float(fit.residual_std_m) << "\n";
+  os << "validation_fraction = " << toml_float(validation_fraction) << "\n";
   os << "samples = " << rows << "\n";
   return os.str();
 }

@@ -27,5 +27,6 @@ void add_fit_gp_command(CLI::App& app, Action& action);
 void add_rig_sim_command(CLI::App& app, Action& action);
 void add_excite_command(CLI::App& app, Action& action);
 void add_identify_command(CLI::App& app, Action& action);
+void add_schema_command(CLI::App& app, Action& action);
 
 }  // namespace ehagp::cli

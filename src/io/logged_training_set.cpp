@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "ehagp/control/training_pair.hpp"
 #include "ehagp/io/errors.hpp"
 
 namespace ehagp {
@@ -36,8 +37,8 @@ GpTrainingSet logged_training_set(const LoggedGpPairs& pairs, const std::vector<
     for (Eigen::Index d = 0; d < pairs.features.cols(); ++d) {
       data.inputs(dst, d) = scales[static_cast<std::size_t>(d)] * pairs.features(src, d);
     }
-    data.targets(dst) = pairs.labels(src) + prior_shift * pairs.held_u(src);
-    d_true(dst) = pairs.d_true(src) + prior_shift * pairs.held_u(src);
+    data.targets(dst) = gp_target(pairs.labels(src), pairs.held_u(src), prior_shift);
+    d_true(dst) = gp_target(pairs.d_true(src), pairs.held_u(src), prior_shift);
   }
   return data;
 }

@@ -14,6 +14,17 @@ namespace ehagp {
 
 namespace fs = std::filesystem;
 
+namespace {
+
+// The run's axis settings as --set arguments, section.key=value (its provenance).
+std::vector<std::string> settings_of(const PlannedRun& run) {
+  std::vector<std::string> out;
+  for (const AxisSetting& s : run.settings) out.push_back(s.key + "=" + s.value.toml);
+  return out;
+}
+
+}  // namespace
+
 std::vector<std::string> run_planned(const SweepSpec& spec, const PlannedRun& run, const std::string& keep_logs_dir,
                                      const std::atomic<bool>* stop) {
   const std::size_t metric_count = metric_columns().size();
@@ -31,7 +42,8 @@ std::vector<std::string> run_planned(const SweepSpec& spec, const PlannedRun& ru
         metrics = stream_scenario(scenario, &log, stop);
         if (!metrics.interrupted) {
           log.commit();
-          write_metrics_json((dir / "metrics.json").string(), metrics);
+          write_run_inputs(dir.string(), scenario);  // after the run: a cut-short run leaves an empty folder
+          write_metrics_json((dir / "metrics.json").string(), metrics, run_provenance(settings_of(run)));
         }
       }
       std::error_code ignored;
