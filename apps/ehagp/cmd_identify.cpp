@@ -41,7 +41,7 @@ std::string plant_toml(const OutputErrorFit& fit, const LinearCoefficients& a, c
                        double validation_fraction, std::size_t rows) {
   std::ostringstream os;
   os << "# ehagp identify " << o.log << " (docs/identify.md)\n";
-  os << "[scenario]\nname = \"identified\"\ndescription = " << json_string("identified from " + o.log) << "\n\n";
+  os << "[scenario]\nname = \"identified\"\ndescription = " << quote("identified from " + o.log) << "\n\n";
   os << "[plant]\n";
   EhaParams plant = fit.plant;
   auto writer = [&os](const char*, const char* key, double& member, const char* doc) {
