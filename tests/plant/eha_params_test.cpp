@@ -42,6 +42,7 @@ const std::vector<FieldCase> kFields = {
     {"valve_gain_right_m_V", &EhaParams::valve_gain_right_m_V, {0.0, -2.2e-6, kNaN, kInf}, {1e-7}},
     {"deadzone_left_V", &EhaParams::deadzone_left_V, {kNaN, -kInf, 0.9, 2.0}, {-5.0, 0.0, 0.8}},
     {"deadzone_right_V", &EhaParams::deadzone_right_V, {kNaN, kInf, -1.1, -2.0}, {-1.0, 0.0, 5.0}},
+    {"valve_bandwidth_hz", &EhaParams::valve_bandwidth_hz, {-1.0, kNaN, kInf}, {0.0, 200.0}},
 };
 
 // The message of validate(), or "" if it accepts.
@@ -57,9 +58,9 @@ std::string rejection(const EhaParams& p) {
 TEST(EhaParamsValidate, AcceptsThePaperValues) { EXPECT_EQ(rejection(EhaParams{}), ""); }
 
 TEST(EhaParamsValidate, CoversEveryField) {
-  // 15 doubles in the struct; a new field must get a row in the table.
-  EXPECT_EQ(sizeof(EhaParams), 15 * sizeof(double));
-  EXPECT_EQ(kFields.size(), 15u);
+  // 16 doubles in the struct; a new field must get a row in the table.
+  EXPECT_EQ(sizeof(EhaParams), 16 * sizeof(double));
+  EXPECT_EQ(kFields.size(), 16u);
 }
 
 TEST(EhaParamsValidate, RejectsEachBadFieldByName) {
