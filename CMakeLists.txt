@@ -57,12 +57,15 @@ if(EHAGP_BUILD_EXAMPLES)
   add_subdirectory(examples)
 endif()
 ehagp_install_package()
+
+if(EHAGP_BUILD_TESTS)
+  enable_testing()  # before python/ and tests/: their add_test() calls need it
+endif()
 if(EHAGP_BUILD_PYTHON)
   add_subdirectory(python)
 endif()
 
 if(EHAGP_BUILD_TESTS)
-  enable_testing()
   find_package(GTest REQUIRED)
   include(GoogleTest)
   # ehagp_add_test(<name> <sources>...): one GoogleTest binary, discovered by CTest.
