@@ -143,6 +143,7 @@ std::span<const Named<CompensatorKind>> controller_table() noexcept { return kCo
 
 std::vector<std::string> controller_names() {
   std::vector<std::string> out;
+  out.reserve(kControllerNames.size());
   for (const auto& entry : kControllerNames) out.emplace_back(entry.name);
   return out;
 }
