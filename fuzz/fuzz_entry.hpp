@@ -22,12 +22,18 @@
 #include <string>
 #include <string_view>
 
+#include <set>
+#include <vector>
+
 #include "ehagp/io/config_file.hpp"
 #include "ehagp/io/errors.hpp"
+#include "ehagp/io/log_table.hpp"
 #include "ehagp/scenario/scenario.hpp"
 #include "ehagp/io/voltage_csv.hpp"
 #include "ehagp/plant/eha_plant.hpp"
 #include "ehagp/sim/open_loop.hpp"
+#include "ehagp/sweep/run_plan.hpp"
+#include "ehagp/sweep/sweep_spec.hpp"
 
 namespace ehagp::fuzz {
 
@@ -139,6 +145,57 @@ inline void fuzz_voltage_csv(const std::uint8_t* data, std::size_t size) {
     if (summary.rows != rows) fuzz_failure("replay summary.rows differs from the rows emitted");
   } catch (const std::exception&) {
     return;  // replay_open_loop rejects e.g. an input without data rows
+  }
+}
+
+// Bytes as a sweep spec (issue 16). An accepted spec must plan exactly
+// run_count() runs with distinct ids, shards that partition the plan, and one
+// fingerprint; specs of more than 2000 runs are only parsed (planning is O(runs)).
+inline void fuzz_sweep_spec(const std::uint8_t* data, std::size_t size) {
+  const std::string text(reinterpret_cast<const char*>(data), size);
+  const std::string source = "fuzz.toml";
+  SweepSpec spec;
+  try {
+    spec = parse_sweep_spec(text, source, "/nonexistent-ehagp-fuzz-dir");
+  } catch (const ConfigError& e) {
+    check_names_source(e, source);
+    return;
+  } catch (const std::exception&) {
+    return;
+  } catch (...) {
+    fuzz_failure("parse_sweep_spec threw something that is not a std::exception");
+  }
+  if (spec.run_count() == 0 || spec.run_count() > 2000) return;
+  const std::vector<PlannedRun> plan = plan_runs(spec);
+  if (plan.size() != spec.run_count()) fuzz_failure("plan_runs does not plan run_count() runs");
+  std::set<std::string> ids;
+  for (const PlannedRun& r : plan) {
+    if (!ids.insert(r.id).second) fuzz_failure("two planned runs share the id " + r.id);
+  }
+  const std::size_t half = plan_runs(spec, Shard{1, 2}).size() + plan_runs(spec, Shard{2, 2}).size();
+  if (half != plan.size()) fuzz_failure("shards 1/2 and 2/2 do not add up to the plan");
+  if (plan_fingerprint(spec) != plan_fingerprint(spec)) fuzz_failure("the plan fingerprint is not deterministic");
+}
+
+// Bytes as a run log read by fit-gp (issue 16): LogTable::read with the
+// columns of the default features, then the GP pairs. Every accepted pair is
+// finite and there are fewer pairs than rows.
+inline void fuzz_run_log(const std::uint8_t* data, std::size_t size) {
+  const std::string text(reinterpret_cast<const char*>(data), size);
+  const std::string source = "fuzz.csv";
+  const std::vector<GpFeature> features{GpFeature::kS, GpFeature::kXdot, GpFeature::kUPrev};
+  try {
+    std::istringstream in(text);
+    const LogTable table = LogTable::read(in, source, log_columns_for_pairs(features), 5000);
+    const LoggedGpPairs pairs = logged_gp_pairs(table, features, source);
+    if (static_cast<std::size_t>(pairs.labels.size()) >= table.rows()) fuzz_failure("more pairs than rows - 1");
+    if (!pairs.features.allFinite() || !pairs.labels.allFinite()) fuzz_failure("a non-finite pair was accepted");
+  } catch (const InputError& e) {
+    check_names_source(e, source);
+  } catch (const std::exception&) {
+    return;
+  } catch (...) {
+    fuzz_failure("the run-log reader threw something that is not a std::exception");
   }
 }
 

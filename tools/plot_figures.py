@@ -16,6 +16,7 @@ Uses Debian's numpy and matplotlib.
 """
 import argparse
 import json
+import os
 import pathlib
 import sys
 
@@ -116,7 +117,11 @@ def legend_above(ax, ncol=2):
 def save(fig, out, stem):
     fig.tight_layout(pad=0.3)
     for ext in ("png", "pdf"):
-        fig.savefig(out / f"{stem}.{ext}", dpi=200)
+        # Written as NAME.partial, then renamed: a killed run never leaves a half-written figure.
+        final = out / f"{stem}.{ext}"
+        partial = out / f"{stem}.{ext}.partial"
+        fig.savefig(partial, dpi=200, format=ext)
+        os.replace(partial, final)
     plt.close(fig)
 
 

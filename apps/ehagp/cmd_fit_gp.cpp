@@ -203,6 +203,7 @@ int fit_gp(const FitGpOptions& given) {
     throw ConfigError("--prior-mean held-input needs the run's b_hat (finite, non-zero): --b-hat, or a config.toml beside the log");
   }
 
+  if (!o.out.empty()) refuse_output_over_input(o.out, o.log, "--out");
   const LogTable table = LogTable::read_file(o.log, log_columns_for_pairs(features));
   const LoggedGpPairs pairs = logged_gp_pairs(table, features, o.log);
   if (pairs.labels.size() < 2) throw InputError(o.log + ": only one complete pair: nothing to fit");

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "command.hpp"
+#include "ehagp/common/markdown_cell.hpp"
 #include "ehagp/common/text.hpp"
 #include "ehagp/io/atomic_file.hpp"
 #include "ehagp/io/config_file.hpp"
@@ -52,6 +53,20 @@ std::string scenario_changes(const Scenario& literal, const Scenario& tuned) {
   return out;
 }
 
+// One warning per run whose plant left the valid range of the orifice law
+// (eq. 2: Ps - sgn(xv) PL < 0, the square root clamped at 0): its numbers
+// hold for the clamped model, not for a real valve. Empty when none did.
+std::string sqrt_clamp_warnings(const std::vector<Metrics>& runs) {
+  std::string out;
+  for (const Metrics& m : runs) {
+    if (m.sqrt_clamps == 0) continue;
+    out += "- **Warning**: " + markdown_cell(m.scenario) + " / " + markdown_cell(m.controller) + ": " +
+           std::to_string(m.sqrt_clamps) +
+           " plant evaluations had Ps - sgn(xv) PL < 0, where the square root of eq. (2) was clamped at 0; "
+           "this run's numbers hold for the clamped model only.\n";
+  }
+  return out.empty() ? out : out + "\n";
+}
 std::string literal_section(const Scenario& s, const std::vector<Metrics>& runs) {
   const DerivedQuantities q = derived_quantities(s.plant);
   std::ostringstream os;
@@ -115,10 +130,14 @@ int reproduce(const ReproduceOptions& o) {
   std::vector<Metrics> all;
   std::vector<Metrics> literal_runs;
   std::vector<Metrics> tuned_runs;
+  std::error_code ignored;
+  fs::remove(fs::path(o.out) / "report.md", ignored);  // never left beside the results of another run
+  bool figures_failed = false;
   for (const Scenario* s : {&literal, &tuned}) {
-    std::vector<Metrics> runs = compare_to_dir(*s, (fs::path(o.out) / s->name).string(), stop, !o.no_figures, std::cerr);
-    (s == &literal ? literal_runs : tuned_runs) = runs;
-    all.insert(all.end(), runs.begin(), runs.end());
+    CompareResult r = compare_to_dir(*s, (fs::path(o.out) / s->name).string(), stop, !o.no_figures, std::cerr);
+    figures_failed = figures_failed || r.figures == FigureResult::kFailed;
+    (s == &literal ? literal_runs : tuned_runs) = r.runs;
+    all.insert(all.end(), r.runs.begin(), r.runs.end());
   }
   if (stop.load()) {
     std::cerr << "reproduce: interrupted; the runs finished so far are in " << o.out << "\n";
@@ -129,18 +148,16 @@ int reproduce(const ReproduceOptions& o) {
   report << "# Reproduction of Baumann, Lima, Bessa (COBEM 2019)\n\n"
          << "Written by `ehagp reproduce --out " << o.out << "`; every number below comes from the logs in this "
          << "folder (`<scenario>/<controller>/log.csv`, `metrics.json`).\n\n"
-         << "## Results\n\n" << table << "\n"
+         << "## Results\n\n" << table << "\n" << sqrt_clamp_warnings(all)
          << literal_section(literal, literal_runs) << tuned_section(literal, tuned, tuned_runs)
          << "## Figures (scenario `" << tuned.name << "`)\n\n";
-  for (const char* f : {"fig2a_tracking", "fig2b_control", "fig3a_error", "fig3b_disturbance"}) {
-    report << "![" << f << "](" << tuned.name << "/" << f << ".png)\n";
-  }
+  for (const std::string& f : figure_stems()) report << "![" << f << "](" << tuned.name << "/" << f << ".png)\n";
   report << "\nThe same figures for the literal scenario are in `" << literal.name << "/`.\n";
   fs::create_directories(o.out);
   write_file_atomically((fs::path(o.out) / "report.md").string(), report.str());
   std::cout << table;
   std::cerr << "reproduce: wrote " << o.out << "/report.md\n";
-  return kExitOk;
+  return figures_failed ? kExitFailure : kExitOk;
 }
 
 }  // namespace

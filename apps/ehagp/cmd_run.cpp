@@ -8,6 +8,7 @@
 #include "ehagp/io/errors.hpp"
 #include "experiment.hpp"
 #include "interrupt.hpp"
+#include "output_size.hpp"
 #include "scenario_options.hpp"
 
 namespace ehagp::cli {
@@ -17,12 +18,14 @@ struct RunOptions {
   ScenarioOptions scenario;
   std::string controller;
   std::string out = "out/run";
+  bool force = false;
 };
 
 struct CompareOptions {
   ScenarioOptions scenario;
   std::string out = "out/compare";
   bool no_figures = false;
+  bool force = false;
 };
 
 int exit_code(const std::vector<Metrics>& runs) {
@@ -57,6 +60,8 @@ int run(const RunOptions& o) {
       throw ConfigError(e.what());
     }
   }
+  s.validate();
+  check_output_size(static_cast<double>(s.simulation.tick_count()), kLogRowBytes, o.force, o.out + "/log.csv");
   const auto& stop = install_interrupt_handler();
   const std::vector<Metrics> runs{run_to_dir(s, o.out, stop, o.scenario.sets)};
   std::cout << metrics_table(runs);
@@ -67,11 +72,19 @@ int run(const RunOptions& o) {
 
 int compare(const CompareOptions& o) {
   const Scenario s = o.scenario.resolve();
+  s.validate();
+  check_output_size(static_cast<double>(controller_names().size() * s.simulation.tick_count()), kLogRowBytes, o.force,
+                    o.out + "/<controller>/log.csv");
   const auto& stop = install_interrupt_handler();
-  const std::vector<Metrics> runs = compare_to_dir(s, o.out, stop, !o.no_figures, std::cerr, o.scenario.sets);
-  std::cout << metrics_table(runs);
-  report_stops(runs, o.out, true);
-  return exit_code(runs);
+  const CompareResult r = compare_to_dir(s, o.out, stop, !o.no_figures, std::cerr, o.scenario.sets);
+  std::cout << metrics_table(r.runs);
+  report_stops(r.runs, o.out, true);
+  if (stop.load() || r.figures == FigureResult::kInterrupted) {
+    std::cerr << "compare: interrupted; " << o.out << " holds only the runs finished so far\n";
+    return kExitInterrupted;
+  }
+  if (r.figures == FigureResult::kFailed) return kExitFailure;
+  return exit_code(r.runs);
 }
 
 }  // namespace
@@ -82,6 +95,7 @@ void add_run_command(CLI::App& app, Action& action) {
   opts->scenario.add_to(*cmd, "cobem2019-tuned");
   cmd->add_option("--controller", opts->controller, "one of " + join_names(names_in(controller_table())) + " (default: the scenario's)");
   cmd->add_option("--out", opts->out, "output folder")->capture_default_str();
+  add_force_flag(*cmd, opts->force);
   cmd->callback([opts, &action] { action = [opts] { return run(*opts); }; });
 }
 
@@ -92,6 +106,7 @@ void add_compare_command(CLI::App& app, Action& action) {
   cmd->add_option("--out", opts->out, "output folder: DIR/<controller>/{log.csv,metrics.json}, figures")
       ->capture_default_str();
   cmd->add_flag("--no-figures", opts->no_figures, "skip the figures");
+  add_force_flag(*cmd, opts->force);
   cmd->callback([opts, &action] { action = [opts] { return compare(*opts); }; });
 }
 

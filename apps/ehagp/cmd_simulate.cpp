@@ -1,8 +1,12 @@
 // `ehagp simulate --input U.csv --out X.csv`: open-loop replay of a recorded voltage.
 
+#include <sys/stat.h>
+
+#include <filesystem>
 #include <iostream>
 
 #include "command.hpp"
+#include "ehagp/common/number_format.hpp"
 #include "ehagp/io/atomic_file.hpp"
 #include "ehagp/io/errors.hpp"
 #include "ehagp/common/text.hpp"
@@ -10,9 +14,11 @@
 #include "ehagp/plant/eha_plant.hpp"
 #include "ehagp/sim/open_loop.hpp"
 #include "interrupt.hpp"
+#include "output_size.hpp"
 #include "scenario_options.hpp"
 
 namespace ehagp::cli {
+namespace fs = std::filesystem;
 namespace {
 
 struct SimulateOptions {
@@ -21,12 +27,36 @@ struct SimulateOptions {
   std::string out;
   double hold_gain_V_m = 0.0;
   double hold_position_m = 0.0;
+  bool force = false;
 };
+
+// Reads a regular voltage file through once, so that a bad row is reported
+// (exit 2) before any output exists; returns its time span in s, 0 for a FIFO
+// or device, which cannot be read twice (its rows are checked as they stream).
+double checked_time_span(const std::string& input) {
+  struct stat st {};
+  if (::stat(input.c_str(), &st) != 0 || !S_ISREG(st.st_mode)) return 0.0;
+  CsvVoltageSource scan(input);
+  VoltageSample first;
+  VoltageSample s;
+  if (!scan.next(first)) return 0.0;  // replay_open_loop says "no data rows"
+  double last = first.t;
+  while (scan.next(s)) last = s.t;
+  return last - first.t;
+}
 
 int simulate(const SimulateOptions& o) {
   const Scenario s = o.scenario.resolve();
+  s.simulation.validate();
   const EhaPlant plant(s.plant);
+  if (o.out.empty()) throw InputError("--out is empty: give the CSV file to write");
+  refuse_output_over_input(o.out, o.input, "--out");
+  const double span = checked_time_span(o.input);
+  check_output_size(span * s.simulation.sim_rate_hz + 1.0, kSimulateRowBytes, o.force,
+                    "--out " + o.out + " (" + o.input + " at simulation.sim_rate_hz)");
   CsvVoltageSource source(o.input);
+  const fs::path parent = fs::path(o.out).parent_path();
+  if (!parent.empty()) fs::create_directories(parent);  // like `run --out DIR`
   AtomicFile out(o.out);
   std::ostream& os = out.stream();
   os << "t,x,xdot,xddot,u,PL,xv,y\n";
@@ -52,7 +82,7 @@ int simulate(const SimulateOptions& o) {
   } catch (const std::runtime_error& e) {
     throw InputError(o.input + ": " + e.what());
   }
-  out.commit();  // interrupted too: every row written is a finished plant step
+  out.commit();  // interrupted or diverged too: every row written is a finished plant step
   std::cerr << "simulate: " << (summary.interrupted ? "interrupted; " : "") << "wrote " << summary.rows
             << " rows to " << o.out;
   if (summary.sqrt_clamps > 0) {
@@ -60,6 +90,11 @@ int simulate(const SimulateOptions& o) {
               << " evaluations had Ps - sgn(xv) PL < 0: the square root was clamped at 0)";
   }
   std::cerr << "\n";
+  if (summary.diverged) {
+    std::cerr << "simulate: diverged at t = " << summary.diverged_time_s << " s: " << summary.diverged_reason
+              << " (the last row written is that step)\n";
+    return kExitDiverged;
+  }
   return summary.interrupted ? kExitInterrupted : kExitOk;
 }
 
@@ -71,13 +106,15 @@ void add_simulate_command(CLI::App& app, Action& action) {
   opts->scenario.add_to(*cmd, "cobem2019");
   cmd->add_option("--input", opts->input, "CSV with header t,u (s, V); u held from each row to the next")->required();
   cmd->add_option("--out", opts->out,
-                  "CSV to write: t,x,xdot,xddot,u,PL,xv,y, one row per plant step (y: the [sensor]'s measurement)")
+                  "CSV to write: t,x,xdot,xddot,u,PL,xv,y, one row per plant step (y: the [sensor]'s measurement; "
+                  "its folder is created)")
       ->required();
   cmd->add_option("--hold-gain", opts->hold_gain_V_m,
                   "V/m, >= 0: add the weak P loop u -= gain (y - hold-position) that keeps the rod in its stroke "
                   "during an identification experiment (docs/identify.md); 0 = open loop")
       ->check(CLI::NonNegativeNumber);
   cmd->add_option("--hold-position", opts->hold_position_m, "m, the position the hold keeps (default 0)");
+  add_force_flag(*cmd, opts->force);
   cmd->callback([opts, &action] { action = [opts] { return simulate(*opts); }; });
 }
 

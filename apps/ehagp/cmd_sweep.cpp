@@ -11,9 +11,11 @@
 #include "command.hpp"
 #include "ehagp/common/text.hpp"
 #include "ehagp/io/atomic_file.hpp"
+#include "ehagp/io/errors.hpp"
 #include "ehagp/sweep/merge.hpp"
 #include "ehagp/sweep/sweep_runner.hpp"
 #include "interrupt.hpp"
+#include "output_size.hpp"
 
 namespace ehagp::cli {
 namespace fs = std::filesystem;
@@ -27,6 +29,7 @@ struct SweepCliOptions {
   std::vector<std::string> sets;
   bool keep_logs = false;
   bool quiet = false;
+  bool force = false;
 };
 
 struct MergeOptions {
@@ -60,6 +63,11 @@ int sweep(const SweepCliOptions& o) {
   options.jobs = o.jobs;
   options.keep_logs = o.keep_logs;
   if (!o.shard.empty()) options.shard = parse_shard(o.shard);
+  if (o.keep_logs) {
+    check_output_size(static_cast<double>(spec.run_count() / options.shard.count) *
+                          static_cast<double>(spec.base.simulation.tick_count()),
+                      kLogRowBytes, o.force, options.out_dir + "/runs/<id>/log.csv (--keep-logs)");
+  }
   if (!o.quiet) {
     std::cerr << "sweep " << spec.name << ": " << spec.run_count() << " runs (" << spec.grid_points()
               << " grid points x " << spec.samples << " samples x " << spec.controllers.size() << " controllers)";
@@ -93,6 +101,7 @@ int merge(const MergeOptions& o) {
   std::vector<std::string> paths;
   for (const std::string& in : o.inputs) paths.push_back(fs::is_directory(in) ? (fs::path(in) / "runs.csv").string() : in);
   const MergedRuns merged = merge_runs(paths);
+  if (o.out.empty()) throw InputError("sweep-merge: OUT is empty: give the folder to write");
   fs::create_directories(o.out);
   write_file_atomically((fs::path(o.out) / "runs.csv").string(), runs_csv_text(merged.table));
   const SweepSummary summary = summarize(merged.table);
@@ -117,6 +126,7 @@ void add_sweep_command(CLI::App& app, Action& action) {
   cmd->add_option("--set", opts->sets, "fix one more field for every run, section.key=value (repeatable)");
   cmd->add_flag("--keep-logs", opts->keep_logs, "also write DIR/runs/<id>/{log.csv,metrics.json}");
   cmd->add_flag("--quiet,-q", opts->quiet, "no progress bar");
+  add_force_flag(*cmd, opts->force);
   cmd->callback([opts, &action] { action = [opts] { return sweep(*opts); }; });
 }
 

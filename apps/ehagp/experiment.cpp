@@ -3,11 +3,15 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <optional>
 #include <sstream>
 #include <string_view>
 
 #include "ehagp/common/text.hpp"
+#include "ehagp/io/errors.hpp"
 #include "ehagp/io/run_output.hpp"
+#include "child_process.hpp"
+#include "ehagp/common/markdown_cell.hpp"
 #include "ehagp/scenario/run_scenario.hpp"
 
 namespace ehagp::cli {
@@ -16,7 +20,9 @@ namespace fs = std::filesystem;
 Metrics run_to_dir(const Scenario& scenario, const std::string& dir, const std::atomic<bool>& stop,
                    const std::vector<std::string>& overrides) {
   scenario.validate();  // before anything is created on disk
+  if (dir.empty()) throw InputError("--out is empty: give the folder to write");
   write_run_inputs(dir, scenario);
+  remove_stale_partials(dir);
   // Rows stream to log.csv.partial as the run goes; a stopped or diverged run
   // keeps every finished tick, renamed to log.csv.
   LogCsvWriter log((fs::path(dir) / "log.csv").string());
@@ -26,17 +32,42 @@ Metrics run_to_dir(const Scenario& scenario, const std::string& dir, const std::
   return metrics;
 }
 
-std::vector<Metrics> compare_to_dir(const Scenario& scenario, const std::string& dir, const std::atomic<bool>& stop,
-                                    bool figures, std::ostream& log, const std::vector<std::string>& overrides) {
-  std::vector<Metrics> out;
+CompareResult compare_to_dir(const Scenario& scenario, const std::string& dir, const std::atomic<bool>& stop,
+                             bool figures, std::ostream& log, const std::vector<std::string>& overrides) {
+  scenario.validate();
+  std::error_code ec;
+  for (const std::string& name : controller_names()) {
+    for (const char* file : {"log.csv", "metrics.json"}) fs::remove(fs::path(dir) / name / file, ec);
+    remove_stale_partials((fs::path(dir) / name).string());
+  }
+  for (const std::string& stem : figure_stems()) {
+    for (const char* ext : {".png", ".pdf"}) fs::remove(fs::path(dir) / (stem + ext), ec);
+  }
+  remove_stale_partials(dir);
+  CompareResult out;
   for (const std::string& name : controller_names()) {
     if (stop.load()) break;
     Scenario s = scenario;
     select_controller(s, name);
-    out.push_back(run_to_dir(s, (fs::path(dir) / name).string(), stop, overrides));
+    out.runs.push_back(run_to_dir(s, (fs::path(dir) / name).string(), stop, overrides));
   }
-  if (figures && !stop.load()) draw_figures(dir, log);
+  if (figures && !stop.load()) out.figures = draw_figures(dir, stop, log);
   return out;
+}
+
+const std::vector<std::string>& figure_stems() {
+  static const std::vector<std::string> kStems{"fig2a_tracking", "fig2b_control", "fig3a_error", "fig3b_disturbance"};
+  return kStems;
+}
+
+std::size_t remove_stale_partials(const std::string& dir) {
+  std::error_code ec;
+  std::size_t removed = 0;
+  if (!fs::is_directory(dir, ec)) return 0;
+  for (const auto& entry : fs::directory_iterator(dir, ec)) {
+    if (entry.is_regular_file(ec) && entry.path().extension() == ".partial" && fs::remove(entry.path(), ec)) ++removed;
+  }
+  return removed;
 }
 
 namespace {
@@ -68,45 +99,44 @@ std::string metrics_table(const std::vector<Metrics>& runs) {
     } else if (m.interrupted) {
       status = "interrupted";
     }
-    os << "| " << m.scenario << " | " << m.controller << " |";
+    os << "| " << markdown_cell(m.scenario) << " | " << markdown_cell(m.controller) << " |";
     for (const char* name : kTableMetrics) os << " " << cell(m, name) << " |";
     os << " " << status << " |\n";
   }
   return os.str();
 }
 
-namespace {
-
-// $EHAGP_TOOLS_DIR, else an installed CLI's <prefix>/share/ehagp/tools, else the source tree's tools/.
-fs::path tools_dir() {
-  if (const char* env = std::getenv("EHAGP_TOOLS_DIR")) return env;
-  std::error_code ec;
-  fs::path installed = fs::read_symlink("/proc/self/exe", ec).parent_path().parent_path() / "share/ehagp/tools";
-  if (!ec && fs::exists(installed / "plot_figures.py", ec)) return installed;
-  return EHAGP_TOOLS_DIR;
-}
-
-}  // namespace
-
-bool draw_figures(const std::string& dir, std::ostream& log) {
+FigureResult draw_figures(const std::string& dir, const std::atomic<bool>& stop, std::ostream& log) {
   const fs::path script = tools_dir() / "plot_figures.py";
-  const std::string python = "/usr/bin/python3";
   if (!fs::exists(script)) {
     log << "figures: " << script.string() << " not found; set EHAGP_TOOLS_DIR to the repository's tools/\n";
-    return false;
+    return FigureResult::kSkipped;
   }
-  if (std::system((python + " -c 'import matplotlib' > /dev/null 2>&1").c_str()) != 0) {
-    log << "figures: skipped: " << python
+  const std::optional<std::string> python = find_python();
+  if (!python) {
+    log << "figures: skipped: no python3 (looked for /usr/bin/python3, then PATH); install it with `apt-get install "
+           "python3-matplotlib` (or run `make deps`)\n";
+    return FigureResult::kSkipped;
+  }
+  const ChildResult probe = run_child({*python, "-c", "import matplotlib"}, stop, true);
+  if (probe.interrupted) return FigureResult::kInterrupted;
+  if (probe.exit_code != 0) {
+    log << "figures: skipped: " << *python
         << " has no matplotlib; install it with `apt-get install python3-matplotlib` (or run `make deps`)\n";
-    return false;
+    return FigureResult::kSkipped;
   }
-  const std::string cmd = python + " '" + script.string() + "' '" + dir + "'";
-  if (std::system(cmd.c_str()) != 0) {
-    log << "figures: " << cmd << " failed\n";
-    return false;
+  const ChildResult r = run_child({*python, script.string(), dir}, stop);
+  if (r.interrupted) {
+    log << "figures: interrupted; the figures of " << dir << " are incomplete\n";
+    return FigureResult::kInterrupted;
+  }
+  if (!r.started || r.exit_code != 0) {
+    log << "figures: " << *python << " " << script.string() << " " << dir << " failed"
+        << (r.started ? " with exit code " + std::to_string(r.exit_code) : ": " + r.error) << "\n";
+    return FigureResult::kFailed;
   }
   log << "figures: written to " << dir << "\n";
-  return true;
+  return FigureResult::kDrawn;
 }
 
 }  // namespace ehagp::cli

@@ -17,16 +17,33 @@ namespace ehagp::cli {
 Metrics run_to_dir(const Scenario& scenario, const std::string& dir, const std::atomic<bool>& stop,
                    const std::vector<std::string>& overrides = {});
 
+enum class FigureResult { kNotAsked, kDrawn, kSkipped, kFailed, kInterrupted };
+
+struct CompareResult {
+  std::vector<Metrics> runs;
+  FigureResult figures = FigureResult::kNotAsked;
+};
+
 // Runs every controller (smc, smc-gp, smc-oracle) on the scenario into DIR/<controller>/,
-// then draws the figures into DIR when asked and possible.
-std::vector<Metrics> compare_to_dir(const Scenario& scenario, const std::string& dir, const std::atomic<bool>& stop,
-                                    bool figures, std::ostream& log, const std::vector<std::string>& overrides = {});
+// then draws the figures into DIR when asked and possible. First removes what
+// an earlier compare left in DIR (the controllers' log.csv and metrics.json,
+// the figures, stale *.partial files), so a failed or interrupted compare never
+// leaves a mix of new and old results.
+CompareResult compare_to_dir(const Scenario& scenario, const std::string& dir, const std::atomic<bool>& stop,
+                             bool figures, std::ostream& log, const std::vector<std::string>& overrides = {});
 
 // A Markdown table of the main metrics, one row per run.
 std::string metrics_table(const std::vector<Metrics>& runs);
 
-// Runs tools/plot_figures.py with Debian's python3 + matplotlib on a compare
-// folder. Returns false (and says how to get matplotlib) when it cannot.
-bool draw_figures(const std::string& dir, std::ostream& log);
+// Runs tools/plot_figures.py with the Debian python3 + matplotlib on a compare
+// folder (child_process.hpp: no shell; a signal is forwarded and ends it).
+// Says on log how to get matplotlib when it is missing (kSkipped).
+FigureResult draw_figures(const std::string& dir, const std::atomic<bool>& stop, std::ostream& log);
+
+// The figures tools/plot_figures.py draws (each as .png and .pdf).
+const std::vector<std::string>& figure_stems();
+
+// Removes DIR's regular files named *.partial (left by a killed run); returns how many.
+std::size_t remove_stale_partials(const std::string& dir);
 
 }  // namespace ehagp::cli

@@ -6,15 +6,20 @@ namespace ehagp::cli {
 namespace {
 
 std::atomic<bool> g_stop{false};
+std::atomic<int> g_signal{0};
 
-extern "C" void on_signal(int /*signal*/) { g_stop.store(true); }
+extern "C" void on_signal(int signal) {
+  g_signal.store(signal);
+  g_stop.store(true);
+}
 
 }  // namespace
 
 const std::atomic<bool>& install_interrupt_handler() {
-  std::signal(SIGINT, on_signal);
-  std::signal(SIGTERM, on_signal);
+  for (const int s : {SIGINT, SIGTERM, SIGHUP}) std::signal(s, on_signal);
   return g_stop;
 }
+
+int interrupt_signal() { return g_signal.load(); }
 
 }  // namespace ehagp::cli

@@ -2,6 +2,9 @@
 // Gaussian-process compensation (Baumann, Lima, Bessa, COBEM 2019) and beyond.
 
 #include <CLI/CLI.hpp>
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
 #include <iostream>
 
 #include "command.hpp"
@@ -22,6 +25,15 @@ bool is_one_of(const std::exception& e) {
 // anything else (I/O, a failed run) -> 1.
 int exit_code_of(const std::exception& e) {
   return is_one_of<ehagp::ConfigError, ehagp::InputError, std::invalid_argument>(e) ? kExitUsage : kExitFailure;
+}
+
+// Flushes standard output; false (with a message) when a write to it failed,
+// e.g. `ehagp run > /dev/full`: the table the user asked for is not there.
+bool stdout_written() {
+  std::cout.flush();
+  const bool ok = static_cast<bool>(std::cout) && std::fflush(stdout) == 0 && std::ferror(stdout) == 0;
+  if (!ok) std::cerr << "ehagp: writing to standard output failed: " << std::strerror(errno) << "\n";
+  return ok;
 }
 
 int run_command_line(int argc, char** argv) {
@@ -71,7 +83,8 @@ int run_command_line(int argc, char** argv) {
     return kExitUsage;
   }
   try {
-    return action();
+    const int code = action();
+    return stdout_written() ? code : kExitFailure;
   } catch (const std::exception& e) {
     std::cerr << "ehagp: " << e.what() << "\n";
     return exit_code_of(e);

@@ -67,7 +67,7 @@ void bind_sweep(py::module_& m) {
 
   py::class_<SweepJournal>(m, "SweepJournal")
       .def(py::init([](const SweepPlan& p, const std::string& out_dir) {
-             return std::make_unique<SweepJournal>(p.spec(), p.runs(), out_dir);
+             return std::make_unique<SweepJournal>(p.spec(), p.shard(), p.runs(), out_dir);
            }),
            py::arg("plan"), py::arg("out_dir"))
       .def_property_readonly("pending",

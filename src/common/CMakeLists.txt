@@ -9,4 +9,5 @@ endif()
 configure_file(build_info.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/build_info.cpp @ONLY)
 
 ehagp_add_piece(common
-  SOURCES validate.cpp text.cpp field_spec.cpp field_error.cpp name_table.cpp random.cpp ${CMAKE_CURRENT_BINARY_DIR}/build_info.cpp)
+  SOURCES validate.cpp text.cpp field_spec.cpp field_error.cpp name_table.cpp random.cpp markdown_cell.cpp
+          ${CMAKE_CURRENT_BINARY_DIR}/build_info.cpp)

@@ -41,6 +41,16 @@ double TrajectoryParams::max_abs_position_m() const {
   return std::max(std::abs(start_m), std::abs(end_m));
 }
 
+double TrajectoryParams::range_m() const {
+  switch (kind) {
+    case TrajectoryKind::kCosine:
+    case TrajectoryKind::kSine: return 2.0 * std::abs(amplitude_m);
+    case TrajectoryKind::kPointToPoint: break;
+    case TrajectoryKind::kExternal: return 0.0;  // unknown in advance: the tracking-error bound is off
+  }
+  return std::abs(end_m - start_m);
+}
+
 Trajectory::Trajectory(const TrajectoryParams& params) : params_(params) { params_.validate(); }
 
 ReferenceSample Trajectory::operator()(double t) const noexcept {

@@ -1,6 +1,8 @@
 #include "ehagp/io/config_file.hpp"
 
+#include <cerrno>
 #include <cmath>
+#include <cstdlib>
 #include <fstream>
 #include <limits>
 #include <map>
@@ -11,6 +13,8 @@
 #include "ehagp/common/field_error.hpp"
 #include "ehagp/common/name_table.hpp"
 #include "ehagp/common/text.hpp"
+#include "ehagp/io/csv_cells.hpp"
+#include "ehagp/io/text_file.hpp"
 #include "ehagp/scenario/scenario_fields.hpp"
 #include "ehagp/io/toml_type_name.hpp"
 
@@ -151,12 +155,56 @@ class TomlLoader {
   std::map<std::string, long> lines_;
 };
 
+// The text of line n (1-based) of text.
+std::string_view line_of(std::string_view text, std::size_t n) {
+  std::size_t b = 0;
+  for (std::size_t i = 1; i < n && b != std::string_view::npos; ++i) {
+    b = text.find('\n', b);
+    if (b != std::string_view::npos) ++b;
+  }
+  if (b == std::string_view::npos || b > text.size()) return {};
+  return text.substr(b, text.find('\n', b) - b);
+}
+
+// A clearer message than toml++'s for two mistakes people make: a key given
+// twice (toml++ prints a quoted key garbled) and a number beyond double.
+std::string parse_error_message(std::string_view text, const toml::parse_error& e) {
+  const std::string description(e.description());
+  const std::string_view line = trim_cell(line_of(text, e.source().begin.line));
+  if (description.find("cannot redefine existing") != std::string::npos && !line.empty() && line.front() != '[') {
+    std::string key(trim_cell(line.substr(0, line.find('='))));
+    if (key.size() >= 2 && (key.front() == '"' || key.front() == '\'') && key.back() == key.front()) {
+      key = key.substr(1, key.size() - 2);
+    }
+    return key + " is given twice in its table: each key may appear once";
+  }
+  if (description.find("could not be interpreted") != std::string::npos && line.find('=') != std::string_view::npos) {
+    const std::string value(trim_cell(line.substr(line.find('=') + 1)));
+    errno = 0;
+    char* end = nullptr;
+    std::strtod(value.c_str(), &end);
+    if (errno == ERANGE && end == value.c_str() + value.size()) {
+      return std::string(trim_cell(line.substr(0, line.find('=')))) + " = " + value +
+             " is out of range: a number must be finite, within +-1.8e308";
+    }
+  }
+  return description;
+}
+
 toml::table parse_or_throw(std::string_view text, const std::string& source) {
   try {
     return toml::parse(text, source);
   } catch (const toml::parse_error& e) {
-    throw ConfigError(source + ":" + std::to_string(e.source().begin.line) + ": " + std::string(e.description()));
+    throw ConfigError(source + ":" + std::to_string(e.source().begin.line) + ": " + parse_error_message(text, e));
   }
+}
+
+// A --set value that reads as a number only beyond the range of double (1e400).
+bool number_out_of_range(const std::string& value) {
+  errno = 0;
+  char* end = nullptr;
+  std::strtod(value.c_str(), &end);
+  return errno == ERANGE && !value.empty() && end == value.c_str() + value.size();
 }
 
 void apply_table(Scenario& scenario, const toml::table& root, const std::string& source, bool with_lines) {
@@ -219,11 +267,7 @@ void apply_toml(Scenario& scenario, std::string_view text, const std::string& so
 }
 
 Scenario load_scenario_file(const std::string& path, const Scenario& base) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw ConfigError(path + ": cannot open the file: it must be a readable TOML scenario file");
-  std::ostringstream buf;
-  buf << in.rdbuf();
-  const std::string text = buf.str();
+  const std::string text = read_config_text(path, "a readable TOML scenario file");
   if (text.find_first_not_of(" \t\r\n") == std::string::npos) {
     throw ConfigError(path + ": the file is empty: a scenario file needs at least one [section] with a key");
   }
@@ -255,6 +299,11 @@ Scenario load_scenario_file(const std::string& path, const Scenario& base) {
 void apply_overrides(Scenario& scenario, const std::vector<std::string>& assignments, const std::string& source) {
   toml::table root;
   for (const std::string& assignment : assignments) {
+    if (assignment.find_first_of("\n\r") != std::string::npos) {
+      throw ConfigError(source + " " + assignment.substr(0, assignment.find_first_of("\n\r")) +
+                        "...: contains a line break, which is not allowed: one --set is one section.key=value "
+                        "(give each field its own --set)");
+    }
     const auto eq = assignment.find('=');
     const auto dot = assignment.find('.');
     if (eq == std::string::npos || dot == std::string::npos || dot > eq || dot == 0 || dot + 1 == eq) {
@@ -263,6 +312,10 @@ void apply_overrides(Scenario& scenario, const std::vector<std::string>& assignm
     const std::string section = assignment.substr(0, dot);
     const std::string key = assignment.substr(dot + 1, eq - dot - 1);
     const std::string value = assignment.substr(eq + 1);
+    if (number_out_of_range(value)) {
+      throw ConfigError(source + " " + section + "." + key + " = " + value +
+                        " is out of range: a number must be finite, within +-1.8e308");
+    }
     if (!root.contains(section)) root.insert(section, toml::table{});
     toml::table& sec = *root.get_as<toml::table>(section);
     try {

@@ -5,10 +5,12 @@
 #include <limits>
 #include <stdexcept>
 
+#include "ehagp/common/text.hpp"
 #include "ehagp/control/gp_features.hpp"
 #include "ehagp/control/training_pair.hpp"
 #include "ehagp/io/csv_cells.hpp"
 #include "ehagp/io/errors.hpp"
+#include "ehagp/io/text_file.hpp"
 
 namespace ehagp {
 namespace {
@@ -112,6 +114,7 @@ LogTable LogTable::read(std::istream& in, const std::string& source_name, const 
 }
 
 LogTable LogTable::read_file(const std::string& path, const std::vector<std::string>& columns) {
+  refuse_directory(path, "a log.csv written by `ehagp run`");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path + ": cannot open the log: it must be a readable log.csv written by `ehagp run`");
   return read(in, path, columns);
@@ -146,6 +149,7 @@ std::vector<std::string> log_columns_for_pairs(const std::vector<GpFeature>& fea
     }
     columns.push_back(c);
   };
+  add("t");
   for (const GpFeature f : features) add(log_column_of_feature(f));
   add("u");
   add("label");
@@ -155,6 +159,14 @@ std::vector<std::string> log_columns_for_pairs(const std::vector<GpFeature>& fea
 
 LoggedGpPairs logged_gp_pairs(const LogTable& table, const std::vector<GpFeature>& features,
                               const std::string& source_name) {
+  const std::vector<double>& t = table.column("t");
+  for (std::size_t k = 1; k < t.size(); ++k) {
+    if (!(t[k] > t[k - 1])) {
+      throw InputError(source_name + ": data row " + std::to_string(k + 1) + ": t = " + shortest_double(t[k]) +
+                       " s does not increase (previous row: t = " + shortest_double(t[k - 1]) +
+                       " s): fit-gp needs the log of one run, in time order");
+    }
+  }
   const std::vector<double>& label = table.column("label");
   const std::vector<double>& d_true = table.column("d_true");
   const std::vector<double>& u = table.column("u");

@@ -2,6 +2,7 @@
 
 #include "ehagp/io/csv_cells.hpp"
 #include "ehagp/io/errors.hpp"
+#include "ehagp/io/text_file.hpp"
 
 #include <cmath>
 #include <sstream>
@@ -18,6 +19,7 @@ std::string trim(const std::string& s) { return std::string(trim_cell(s)); }
 
 CsvVoltageSource::CsvVoltageSource(const std::string& path)
     : file_(std::make_unique<std::ifstream>(path, std::ios::binary)), in_(file_.get()), name_(path) {
+  refuse_directory(path, "a CSV voltage file with header t,u");
   if (!*file_) throw InputError(path + ": cannot open the voltage file: it must be a readable CSV with header t,u");
   read_header();
 }

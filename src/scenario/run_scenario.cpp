@@ -16,12 +16,13 @@ Outcome run_into(const Scenario& scenario, TickSink* rows, const std::atomic<boo
   const EhaPlant plant(scenario.plant);
   SimulatedController controller(scenario.controller, scenario.trajectory, scenario.simulation.control_period_s());
   MetricsAccumulator sums;
+  const double range = scenario.trajectory.range_m();
   Outcome out;
   if (rows != nullptr) {
     TickTee both(sums, *rows);
-    out.status = run_closed_loop(plant, scenario.simulation, scenario.sensor, controller, both, stop);
+    out.status = run_closed_loop(plant, scenario.simulation, scenario.sensor, controller, both, stop, range);
   } else {
-    out.status = run_closed_loop(plant, scenario.simulation, scenario.sensor, controller, sums, stop);
+    out.status = run_closed_loop(plant, scenario.simulation, scenario.sensor, controller, sums, stop, range);
   }
   out.metrics = sums.finish(out.status, scenario.name, controller_name(scenario));
   return out;

@@ -2,46 +2,21 @@
 
 #include <chrono>
 #include <cmath>
-#include <sstream>
 
+#include "ehagp/sim/divergence.hpp"
 #include "ehagp/sim/plant_stepper.hpp"
 
 namespace ehagp {
-namespace {
-
-// The parts streamed into one message, numbers with 6 significant digits.
-template <class... Parts>
-std::string message(const Parts&... parts) {
-  std::ostringstream os;
-  os.precision(6);
-  (os << ... << parts);
-  return os.str();
-}
-
-// Returns an empty string while the run is inside the bounds, else why not.
-// Called twice per tick: nothing is formatted (no stream built) unless a bound is crossed.
-std::string divergence_reason(const State& x, double u, const DivergenceBounds& b) {
-  if (!x.allFinite()) return message("non-finite state [", x[0], ", ", x[1], ", ", x[2], "]");
-  if (!std::isfinite(u)) return message("non-finite control u = ", u);
-  if (std::abs(x[0]) > b.max_abs_position_m) {
-    return message("|x| = ", std::abs(x[0]), " m > divergence.max_abs_position_m = ", b.max_abs_position_m);
-  }
-  if (std::abs(x[1]) > b.max_abs_velocity_m_s) {
-    return message("|x'| = ", std::abs(x[1]), " m/s > divergence.max_abs_velocity_m_s = ", b.max_abs_velocity_m_s);
-  }
-  if (std::abs(u) > b.max_abs_u_V) return message("|u| = ", std::abs(u), " V > divergence.max_abs_u_V = ", b.max_abs_u_V);
-  return {};
-}
-
-}  // namespace
 
 RunStatus run_closed_loop(const EhaPlant& plant, const SimulationParams& sim, const SensorParams& sensor_params,
-                          SimulatedController& controller, TickSink& sink, const std::atomic<bool>* stop) {
+                          SimulatedController& controller, TickSink& sink, const std::atomic<bool>* stop,
+                          double tracking_range_m) {
   const auto wall_start = std::chrono::steady_clock::now();
   sim.validate();
   const double tc = sim.control_period_s();
   const std::size_t ticks = sim.tick_count();
   const double b_hat = controller.b_hat();
+  const double error_bound = sim.divergence.error_bound_m(tracking_range_m);
 
   RunStatus status;
   PositionSensor sensor(sensor_params);
@@ -69,6 +44,7 @@ RunStatus run_closed_loop(const EhaPlant& plant, const SimulationParams& sim, co
     if ((row.flags & kFlagSaturated) != 0U) ++status.saturations;
 
     std::string reason = divergence_reason(x, u, sim.divergence);
+    if (reason.empty()) reason = tracking_error_reason(x[0] - row.control.ref.position, error_bound, sim.divergence);
     if (reason.empty() && k + 1 < ticks) {
       // 6: hold u over m plant steps.
       const std::uint64_t clamps_before = diag.sqrt_clamps;

@@ -5,6 +5,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "ehagp/sim/divergence.hpp"
 #include "ehagp/sim/plant_stepper.hpp"
 
 namespace ehagp {
@@ -83,22 +84,30 @@ OpenLoopSummary replay_open_loop(const EhaPlant& plant, const SimulationParams& 
       break;
     }
     const double t_step_end = t0 + static_cast<double>(j) * h;
-    // Take in every change point before the end of this step (reading ahead as needed). A change
-    // point on the grid end is taken in too, also when the text of its time rounds a few ulps
-    // past t0 + j h (8.0045 s vs 16009 x 5e-4 s): else its row would show the old u.
-    const double on_grid = 1e-12 * h + 8.0 * std::numeric_limits<double>::epsilon() * std::abs(t_step_end);
-    while (has_next && next.t < t_step_end + on_grid) {
-      if (next.t > t) {
-        stepper.advance(x, t, next.t - t, applied(), diag);
-        t = next.t;
+    // Take in every change point before the end of this step (reading ahead as needed), each
+    // snapped to the grid time or to t when within snap of it: a change point on the grid end is
+    // taken in also when the text of its time rounds a few ulps past t0 + j h (8.0045 s vs
+    // 16009 x 5e-4 s), else its row would show the old u, and no ulp-long step is integrated.
+    const double snap = 1e-9 * h + 8.0 * std::numeric_limits<double>::epsilon() * std::abs(t_step_end);
+    while (has_next && next.t < t_step_end + snap) {
+      const double t_change = next.t > t_step_end - snap ? t_step_end : next.t;
+      if (t_change > t + snap) {
+        stepper.advance(x, t, t_change - t, applied(), diag);
+        t = t_change;
       }
       take_next();
       if (has_next) t_end = std::max(t_end, next.t);
     }
-    if (t_step_end > t_end + 1e-9 * h) break;
+    if (t_step_end > t_end + snap) break;
     if (t_step_end > t) stepper.advance(x, t, t_step_end - t, applied(), diag);
     t = t_step_end;
     emit(t);
+    summary.diverged_reason = divergence_reason(x, applied(), sim.divergence);
+    if (!summary.diverged_reason.empty()) {
+      summary.diverged = true;
+      summary.diverged_time_s = t;
+      break;
+    }
   }
   summary.sqrt_clamps = diag.sqrt_clamps;
   return summary;

@@ -2,6 +2,7 @@
 
 #include <array>
 #include <cmath>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 
@@ -25,6 +26,12 @@ void DivergenceBounds::validate() const {
   require_positive("divergence.max_abs_position_m", max_abs_position_m);
   require_positive("divergence.max_abs_velocity_m_s", max_abs_velocity_m_s);
   require_positive("divergence.max_abs_u_V", max_abs_u_V);
+  require_in_range("divergence.max_error_per_range", max_error_per_range, 0.0, 1.0e6);
+}
+
+double DivergenceBounds::error_bound_m(double range_m) const {
+  if (max_error_per_range == 0.0 || !(range_m > 0.0)) return std::numeric_limits<double>::infinity();
+  return max_error_per_range * range_m;
 }
 
 void SimulationParams::validate() const {

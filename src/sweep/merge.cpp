@@ -1,15 +1,55 @@
 #include "ehagp/sweep/merge.hpp"
 
+#include <filesystem>
 #include <set>
 
 #include "ehagp/io/errors.hpp"
+#include "ehagp/sweep/plan_record.hpp"
 
 namespace ehagp {
+namespace {
+
+std::string shard_text(const Shard& s) { return std::to_string(s.index) + "/" + std::to_string(s.count); }
+
+// The plan.txt beside each runs.csv: one plan, every shard of it present.
+void check_one_complete_plan(const std::vector<std::string>& csv_paths, const std::vector<std::size_t>& rows) {
+  std::vector<PlanRecord> plans;
+  for (const std::string& p : csv_paths) {
+    plans.push_back(read_plan_record((std::filesystem::path(p).parent_path() / kPlanRecordFile).string()));
+  }
+  std::set<std::size_t> present;
+  for (std::size_t i = 0; i < plans.size(); ++i) {
+    const PlanRecord& r = plans[i];
+    if (r.fingerprint != plans[0].fingerprint || r.shard.count != plans[0].shard.count) {
+      throw InputError(csv_paths[i] + " is shard " + shard_text(r.shard) + " of plan " + r.fingerprint + ", but " +
+                       csv_paths[0] + " is shard " + shard_text(plans[0].shard) + " of plan " + plans[0].fingerprint +
+                       ": only the shards of one sweep (same spec, base and --set, same N) can be merged");
+    }
+    if (rows[i] != r.shard_runs) {
+      throw InputError(csv_paths[i] + " holds " + std::to_string(rows[i]) + " of the " + std::to_string(r.shard_runs) +
+                       " runs of shard " + shard_text(r.shard) +
+                       ": it is unfinished; rerun its `ehagp sweep ... --shard " + shard_text(r.shard) +
+                       "` command to complete it, then merge");
+    }
+    present.insert(r.shard.index);
+  }
+  std::string missing;
+  for (std::size_t k = 1; k <= plans[0].shard.count; ++k) {
+    if (present.count(k) == 0) missing += (missing.empty() ? "" : ", ") + std::to_string(k) + "/" + std::to_string(plans[0].shard.count);
+  }
+  if (!missing.empty()) {
+    throw InputError("sweep-merge: the set of shards is incomplete: shard(s) " + missing +
+                     " missing; give the output folder of every shard");
+  }
+}
+
+}  // namespace
 
 MergedRuns merge_runs(const std::vector<std::string>& csv_paths) {
   if (csv_paths.empty()) throw InputError("sweep-merge needs at least one input runs.csv");
   MergedRuns out;
   std::set<std::string> ids;
+  std::vector<std::size_t> rows;
   for (std::size_t i = 0; i < csv_paths.size(); ++i) {
     LoadedRuns in = read_runs_csv(csv_paths[i]);
     out.torn_lines += in.dropped_torn_line;
@@ -19,6 +59,7 @@ MergedRuns merge_runs(const std::vector<std::string>& csv_paths) {
       throw InputError(csv_paths[i] + " has other columns than " + csv_paths[0] +
                        ": only shards of the same sweep spec can be merged");
     }
+    rows.push_back(in.table.rows.size());
     const std::size_t id_col = out.table.column("id");
     for (auto& row : in.table.rows) {
       if (ids.insert(row[id_col]).second) {
@@ -28,22 +69,8 @@ MergedRuns merge_runs(const std::vector<std::string>& csv_paths) {
       }
     }
   }
+  check_one_complete_plan(csv_paths, rows);
   out.table.sort_by_index();
-  // Every index 0..n-1 once: the same index under two ids is two plans; a gap is a missing
-  // (or unfinished) shard. Without a gap the last shard could still be missing only if it
-  // held the highest indices alone, which a K/N split never does with more than N runs.
-  const std::size_t id_col = out.table.column("id");
-  for (std::size_t i = 0; i < out.table.rows.size(); ++i) {
-    const std::size_t index = std::stoull(out.table.rows[i][0]);
-    if (index < i) {
-      throw InputError("run " + std::to_string(index) + " has two ids (" + out.table.rows[i - 1][id_col] + ", " +
-                       out.table.rows[i][id_col] + "): the inputs are shards of different sweep plans (spec, seed or --set)");
-    }
-    if (index > i) {
-      throw InputError("run " + std::to_string(i) + " is in none of the inputs: a shard is missing or unfinished "
-                       "(rerun its `ehagp sweep --shard K/N` into the same folder to finish it, then merge every shard)");
-    }
-  }
   return out;
 }
 

@@ -20,6 +20,7 @@ ResumedRuns resume_runs(const std::string& csv_path, const std::vector<std::stri
   const std::size_t id_col = loaded.table.column("id");
   ResumedRuns out;
   out.dropped_torn_line = loaded.dropped_torn_line;
+  out.complete_bytes = loaded.complete_bytes;
   std::set<std::string> seen;
   std::size_t foreign = 0;
   std::string example;

@@ -97,6 +97,12 @@ std::vector<PlannedRun> plan_runs(const SweepSpec& spec, const Shard& shard) {
   return runs;
 }
 
+std::string plan_fingerprint(const SweepSpec& spec) {
+  std::string text = dump_scenario_toml(spec.base);
+  for (const PlannedRun& r : plan_runs(spec)) text += r.id + "\n";
+  return hex16(fnv1a(text));
+}
+
 Scenario scenario_for(const SweepSpec& spec, const PlannedRun& run) {
   Scenario s = spec.base;
   // No source: the message is the run's failure reason as it stands.

@@ -102,6 +102,7 @@ LoadedRuns read_runs_csv(const std::string& path) {
   std::size_t pos = 0;
   std::size_t line_no = 0;
   while (pos < text.size()) {
+    const std::size_t line_start = pos;
     const std::size_t end = text.find('\n', pos);
     const bool complete = end != std::string::npos;
     const std::string line = text.substr(pos, complete ? end - pos : std::string::npos);
@@ -122,6 +123,7 @@ LoadedRuns read_runs_csv(const std::string& path) {
       out.table.rows.push_back(std::move(*fields));
     } else if (last) {
       out.dropped_torn_line = true;
+      out.complete_bytes = line_start;
     } else {
       throw InputError(path + ":" + std::to_string(line_no) + ": has " + std::to_string(fields ? fields->size() : 0) +
                        " fields, broken quoting or no run index: every row must have the header's " +
@@ -129,6 +131,8 @@ LoadedRuns read_runs_csv(const std::string& path) {
     }
   }
   if (out.table.header.empty()) throw InputError(path + ": is empty: a sweep runs.csv starts with its header line");
+  if (!out.dropped_torn_line) out.complete_bytes = text.size();
+  out.table.sort_by_index();  // the file holds them in the order they finished
   return out;
 }
 

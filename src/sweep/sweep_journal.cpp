@@ -8,11 +8,21 @@
 #include "ehagp/io/run_output.hpp"
 #include "ehagp/scenario/run_scenario.hpp"
 #include "ehagp/sweep/csv.hpp"
+#include "ehagp/sweep/plan_record.hpp"
 #include "ehagp/sweep/resume.hpp"
 
 namespace ehagp {
 
 namespace fs = std::filesystem;
+namespace {
+
+// out_dir, created: the lock file goes inside it.
+const std::string& created(const std::string& out_dir) {
+  fs::create_directories(out_dir);
+  return out_dir;
+}
+
+}  // namespace
 
 namespace {
 
@@ -56,20 +66,25 @@ std::vector<std::string> run_planned(const SweepSpec& spec, const PlannedRun& ru
   return run_row(run, metrics);
 }
 
-SweepJournal::SweepJournal(const SweepSpec& spec, std::vector<PlannedRun> plan, const std::string& out_dir)
-    : plan_(std::move(plan)),
+SweepJournal::SweepJournal(const SweepSpec& spec, const Shard& shard, std::vector<PlannedRun> plan,
+                           const std::string& out_dir)
+    : lock_(created(out_dir)),
+      plan_(std::move(plan)),
       csv_path_((fs::path(out_dir) / "runs.csv").string()),
       summary_path_((fs::path(out_dir) / "summary.json").string()) {
-  fs::create_directories(out_dir);
   table_.header = runs_header(spec);
   if (fs::exists(csv_path_)) {
     ResumedRuns resumed = resume_runs(csv_path_, table_.header, plan_);
     table_.rows = std::move(resumed.rows);
     dropped_torn_line_ = resumed.dropped_torn_line;
+    // runs.csv is only appended to: the one repair is cutting a torn last line.
+    if (resumed.dropped_torn_line) fs::resize_file(csv_path_, resumed.complete_bytes);
+  } else {
+    write_file_atomically(csv_path_, csv_line(table_.header));
   }
   resumed_ = table_.rows.size();
   table_.sort_by_index();
-  write_file_atomically(csv_path_, runs_csv_text(table_));
+  write_file_atomically((fs::path(out_dir) / kPlanRecordFile).string(), plan_record_text(plan_record(spec, shard)));
 
   std::set<std::string> done;
   const std::size_t id_col = table_.column("id");
@@ -92,7 +107,6 @@ void SweepJournal::record(const std::vector<std::string>& row) {
 const RunsTable& SweepJournal::finish() {
   append_.close();
   table_.sort_by_index();
-  write_file_atomically(csv_path_, runs_csv_text(table_));
   summary_ = summarize(table_);
   write_file_atomically(summary_path_, summary_json(summary_));
   return table_;

@@ -20,7 +20,7 @@ unsigned job_count(unsigned requested, std::size_t runs) {
 
 SweepReport run_sweep(const SweepSpec& spec, const SweepOptions& options, const std::atomic<bool>* stop,
                       const ProgressCallback& on_progress) {
-  SweepJournal journal(spec, plan_runs(spec, options.shard), options.out_dir);
+  SweepJournal journal(spec, options.shard, plan_runs(spec, options.shard), options.out_dir);
   const std::vector<const PlannedRun*>& todo = journal.pending();
   const std::string logs_dir = options.keep_logs ? options.out_dir : std::string();
 

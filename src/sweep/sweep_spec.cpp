@@ -11,6 +11,7 @@
 
 #include "ehagp/common/text.hpp"
 #include "ehagp/io/config_file.hpp"
+#include "ehagp/io/text_file.hpp"
 #include "ehagp/io/toml_type_name.hpp"
 #include "ehagp/sweep/scenario_field.hpp"
 
@@ -145,7 +146,17 @@ class SpecParser {
         fail(node, "sweep." + key, "is not a known key: allowed keys in [sweep] are " + join(allowed));
       }
     }
-    if (const toml::node* n = t.get("name")) spec.name = string_value(*n, "sweep.name", "names the study");
+    if (const toml::node* n = t.get("name")) {
+      spec.name = string_value(*n, "sweep.name", "names the study");
+      // The default output folder is out/sweeps/<name>: one plain folder name, nothing that leaves it.
+      const bool plain = !spec.name.empty() && spec.name.front() != '.' &&
+                         spec.name.find_first_not_of("ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789._-") ==
+                             std::string::npos;
+      if (!plain) {
+        fail(*n, "sweep.name", "= \"" + spec.name + "\" is not allowed: it names the folder out/sweeps/<name>, so it "
+             "must be letters, digits, '.', '_' or '-', not starting with '.' (no '/', no '..')");
+      }
+    }
     if (const toml::node* n = t.get("description")) spec.description = string_value(*n, "sweep.description", "free text");
     const toml::node* base = t.get("base");
     const toml::node* base_config = t.get("base_config");
@@ -385,12 +396,9 @@ SweepSpec parse_sweep_spec(const std::string& text, const std::string& source, c
 }
 
 SweepSpec load_sweep_spec(const std::string& path, const std::vector<std::string>& extra_sets) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw ConfigError(path + ": cannot open the file: it must be a readable TOML sweep spec");
-  std::ostringstream buf;
-  buf << in.rdbuf();
+  const std::string text = read_config_text(path, "a readable TOML sweep spec");
   const std::string dir = std::filesystem::path(path).parent_path().string();
-  return parse_sweep_spec(buf.str(), path, dir.empty() ? "." : dir, extra_sets);
+  return parse_sweep_spec(text, path, dir.empty() ? "." : dir, extra_sets);
 }
 
 }  // namespace ehagp

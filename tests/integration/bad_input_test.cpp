@@ -84,6 +84,9 @@ std::vector<BadInput> config_rows() {
       row("cfg_whitespace_only", "whitespace_only.toml", {"empty"}),
       row("cfg_binary", "binary.toml", {"NUL"}),
       row("cfg_missing_file", "does_not_exist.toml", {"cannot open"}),
+      // Issue 16, item 15: the quoted key named plainly.
+      row("cfg_duplicate_quoted_key", "duplicate_quoted_key.toml", {":3: lambda is given twice"}),
+      row("cfg_number_out_of_range", "number_out_of_range.toml", {":2: lambda = 1e400 is out of range"}),
   };
 }
 
@@ -106,6 +109,11 @@ std::vector<BadInput> set_rows() {
       row("set_window_float", "gp.window=2.5", {"gp.window", "must be an integer"}),
       row("set_window_huge", "gp.window=100000000", {"gp.window = 100000000", "<= 5000"}),
       row("set_stroke", "divergence.max_abs_position_m=0.1", {"divergence.max_abs_position_m"}),
+      // Issue 16, item 15: a number beyond double is out of range, not "not a number".
+      row("set_number_out_of_range", "controller.lambda=1e400", {"controller.lambda", "out of range"}),
+      // Issue 16, item 18: one --set is one line.
+      row("set_newline", "gp.window=3\n[plant]\nload_mass_kg = -1", {"gp.window=3...", "line break"}),
+      row("set_tracking_bound_negative", "divergence.max_error_per_range=-1", {"divergence.max_error_per_range"}),
   };
 }
 
@@ -129,6 +137,8 @@ std::vector<BadInput> csv_rows() {
       row("csv_long_line", "csv_long_line.csv", {":2: ", "longer than"}),
       row("csv_nul_byte", "csv_nul_byte.csv", {":3: ", "NUL"}),
       row("csv_missing_file", "does_not_exist.csv", {"cannot open"}),
+      // Issue 16, item 19: 1e6 s at 500 Hz is about 75 GB of CSV.
+      row("csv_output_too_large", "csv_long_span.csv", {"--out x.csv (", "would write about 75 GB", "--force"}),
   };
 }
 
@@ -145,6 +155,10 @@ std::vector<BadInput> log_rows() {
       row("log_unknown_feature", "@log_short.csv --features s,pressure", {"--features", "pressure", "u_prev"}),
       row("log_unknown_prior_mean", "@log_short.csv --prior-mean magic", {"--prior-mean", "\"magic\"", "one of zero, held-input"}),
       row("log_max_points", "@log_short.csv --max-points 0", {"--max-points", ">= 2"}),
+      // Issue 16, item 17: times that go backwards are not one run's log.
+      row("log_time_backwards", "@log_backwards_time.csv", {"@log_backwards_time.csv: data row 3", "does not increase"}),
+      // Issue 16, item 15: a directory is named as one, not as an empty file.
+      row("log_directory", "@", {"is a directory"}),
   };
 }
 
@@ -163,6 +177,20 @@ std::vector<BadInput> usage_rows() {
       {"rig_sim_host_name", "rig-sim --listen localhost:5600 --out out", 2, {"--listen", "localhost", "A.B.C.D:PORT"}},
       {"rig_sim_bad_port", "rig-sim --listen 127.0.0.1:70000 --out out", 2, {"70000", "1..65535"}},
       {"rig_sim_watchdog_zero", "rig-sim --listen 127.0.0.1:5600 --watchdog 0 --out out", 2, {"--watchdog", ">= 1"}},
+      // Issue 16 (items 12, 13, 15, 19, 20).
+      {"cli_config_directory", "run --config @ --out out", 2, {"is a directory"}},
+      {"cli_spec_directory", "sweep @", 2, {"is a directory", "sweep spec"}},
+      {"cli_voltage_directory", "simulate --input @ --out x.csv", 2, {"is a directory"}},
+      {"cli_sweep_name_dotdot", "sweep @sweep_name_dotdot.toml", 2, {"sweep.name", "../../escaped", "no '..'"}},
+      {"cli_run_out_empty", "run --set simulation.duration_s=0.1 --out ''", 2, {"--out is empty"}},
+      {"cli_simulate_out_empty", "simulate --input @csv_long_span.csv --out ''", 2, {"--out is empty"}},
+      {"cli_run_output_too_large",
+       "run --set simulation.duration_s=1e6 --set simulation.sim_rate_hz=1000 --out out", 2,
+       {"out/log.csv would write about 33 GB", "--force"}},
+      {"cli_compare_output_too_large", "compare --set simulation.duration_s=5e5 --out out", 2,
+       {"out/<controller>/log.csv would write about", "--force"}},
+      // An input error is reported even when --out's folder does not exist (nothing is created).
+      {"cli_input_error_before_output_folder", "simulate --input @csv_nan.csv --out nodir/x.csv", 2, {":3: ", "finite"}},
   };
 }
 
@@ -200,6 +228,9 @@ INSTANTIATE_TEST_SUITE_P(Table, BadInputTest, ::testing::ValuesIn(all_rows()),
                          [](const auto& param_info) { return std::string(param_info.param.name); });
 
 TEST(BadInputTable, HasAtLeastFortyRows) { EXPECT_GE(all_rows().size(), 40U); }
+
+// Issue 16 added 17 rows to the 74 of issue 6.
+TEST(BadInputTable, HoldsTheRowsOfIssue16) { EXPECT_GE(all_rows().size(), 91U); }
 
 // BUG (apps/ehagp/main.cpp, CLI11 with require_subcommand(1, 1)): an unknown
 // subcommand is reported as "A subcommand is required", which does not name

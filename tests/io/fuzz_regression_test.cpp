@@ -21,7 +21,7 @@ namespace {
 namespace fs = std::filesystem;
 
 struct FuzzInput {
-  std::string target;  // "config" or "voltage_csv"
+  std::string target;  // "config", "voltage_csv", "sweep_spec" or "run_log"
   fs::path path;
   std::string test_name;
 };
@@ -61,6 +61,10 @@ TEST_P(FuzzReplay, InputIsHandledCleanly) {
   const auto* data = reinterpret_cast<const std::uint8_t*>(bytes.data());
   if (input.target == "config") {
     EXPECT_NO_THROW(ehagp::fuzz::fuzz_config(data, bytes.size()));
+  } else if (input.target == "sweep_spec") {
+    EXPECT_NO_THROW(ehagp::fuzz::fuzz_sweep_spec(data, bytes.size()));
+  } else if (input.target == "run_log") {
+    EXPECT_NO_THROW(ehagp::fuzz::fuzz_run_log(data, bytes.size()));
   } else {
     EXPECT_NO_THROW(ehagp::fuzz::fuzz_voltage_csv(data, bytes.size()));
   }
@@ -70,11 +74,15 @@ std::string input_name(const ::testing::TestParamInfo<FuzzInput>& info) { return
 
 INSTANTIATE_TEST_SUITE_P(Config, FuzzReplay, ::testing::ValuesIn(inputs_of("config")), input_name);
 INSTANTIATE_TEST_SUITE_P(VoltageCsv, FuzzReplay, ::testing::ValuesIn(inputs_of("voltage_csv")), input_name);
+INSTANTIATE_TEST_SUITE_P(SweepSpec, FuzzReplay, ::testing::ValuesIn(inputs_of("sweep_spec")), input_name);
+INSTANTIATE_TEST_SUITE_P(RunLog, FuzzReplay, ::testing::ValuesIn(inputs_of("run_log")), input_name);
 
 // The committed corpora must not silently vanish (a wrong EHAGP_SOURCE_DIR, a moved folder).
 TEST(FuzzCorpus, SeedCorporaArePresent) {
   EXPECT_GE(inputs_of("config").size(), 10U);
   EXPECT_GE(inputs_of("voltage_csv").size(), 10U);
+  EXPECT_GE(inputs_of("sweep_spec").size(), 10U);
+  EXPECT_GE(inputs_of("run_log").size(), 10U);
 }
 
 }  // namespace

@@ -107,12 +107,12 @@ TEST(LogTable, MissingFileIsAnInputError) {
 // a non-finite label or feature is dropped. Expected values read off the text.
 TEST(LoggedGpPairs, PairTheLabelWithTheFeaturesOfTheTickBefore) {
   const std::string text =
-      "s,u,label,d_true,xdot_hat\n"
-      "0.5,10,,100,7\n"    // row 0: no label yet
-      "0.25,20,1,101,8\n"  // row 1
-      "0.125,30,,102,9\n"  // row 2: missing label -> pair (row 1, row 2) dropped
-      "0.0625,40,3,103,nan\n"  // row 3
-      "1,50,4,104,11\n";   // row 4: its features are row 3's, xdot_hat NaN -> dropped when xdot is a feature
+      "t,s,u,label,d_true,xdot_hat\n"
+      "0,0.5,10,,100,7\n"    // row 0: no label yet
+      "1,0.25,20,1,101,8\n"  // row 1
+      "2,0.125,30,,102,9\n"  // row 2: missing label -> pair (row 1, row 2) dropped
+      "3,0.0625,40,3,103,nan\n"  // row 3
+      "4,1,50,4,104,11\n";   // row 4: its features are row 3's, xdot_hat NaN -> dropped when xdot is a feature
   const std::vector<GpFeature> features{GpFeature::kS, GpFeature::kUPrev};
   const LogTable t = read_text(text, log_columns_for_pairs(features));
   const LoggedGpPairs p = logged_gp_pairs(t, features, "log.csv");
@@ -142,8 +142,23 @@ TEST(LoggedGpPairs, PairTheLabelWithTheFeaturesOfTheTickBefore) {
 
 TEST(LoggedGpPairs, NoCompletePairIsAnInputError) {
   const std::vector<GpFeature> features{GpFeature::kS};
-  const LogTable t = read_text("s,u,label,d_true\n1,2,,4\n1,2,,4\n", log_columns_for_pairs(features));
+  const LogTable t = read_text("t,s,u,label,d_true\n0,1,2,,4\n1,1,2,,4\n", log_columns_for_pairs(features));
   EXPECT_THROW(logged_gp_pairs(t, features, "log.csv"), InputError);
+}
+
+// Issue 16 item 17: a log whose times repeat or go backwards is not one run in order.
+TEST(LoggedGpPairs, TimesThatDoNotIncreaseAreAnInputError) {
+  const std::vector<GpFeature> features{GpFeature::kS};
+  for (const char* text : {"t,s,u,label,d_true\n0,1,2,,4\n0.01,1,2,3,4\n0.01,1,2,3,4\n",
+                           "t,s,u,label,d_true\n0,1,2,,4\n0.02,1,2,3,4\n0.01,1,2,3,4\n"}) {
+    const LogTable t = read_text(text, log_columns_for_pairs(features));
+    try {
+      logged_gp_pairs(t, features, "log.csv");
+      FAIL() << "no InputError for " << text;
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("data row 3: t = 0.01 s does not increase"), std::string::npos) << e.what();
+    }
+  }
 }
 
 // A real run streamed to log.csv and read back: every feature, label and

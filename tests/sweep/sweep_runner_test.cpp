@@ -175,9 +175,10 @@ TEST(SweepRunner, MergeRefusesAMissingShardAndShardsOfDifferentPlans) {
     merge_runs({csv("s1"), csv("s3")});
     FAIL() << "no InputError for a missing shard";
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("run 1 is in none of the inputs"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("shard(s) 2/3 missing"), std::string::npos) << e.what();
   }
-  // Shard 2 of a sweep with another seed: the same indices under other ids.
+  // Shard 2 of a sweep with another seed: the same indices under other ids, and
+  // its plan.txt names another plan.
   fs::create_directories(dir / "other");
   std::string text = test::read_text(dir / "s2" / "runs.csv");
   for (std::size_t at = text.find('\n'); at != std::string::npos; at = text.find('\n', at + 1)) {
@@ -185,11 +186,17 @@ TEST(SweepRunner, MergeRefusesAMissingShardAndShardsOfDifferentPlans) {
     if (id != std::string::npos && id + 1 < text.size()) text[id + 1] = text[id + 1] == 'f' ? '0' : 'f';
   }
   test::write_text(dir / "other" / "runs.csv", text);
+  std::string plan = test::read_text(dir / "s2" / "plan.txt");
+  const std::size_t fingerprint = plan.find("fingerprint = ");
+  ASSERT_NE(fingerprint, std::string::npos) << plan;
+  char& digit = plan[fingerprint + std::string("fingerprint = ").size()];
+  digit = digit == 'f' ? '0' : 'f';
+  test::write_text(dir / "other" / "plan.txt", plan);
   try {
-    merge_runs({csv("s1"), csv("s2"), csv("s3"), csv("other")});
+    merge_runs({csv("s1"), csv("other"), csv("s3")});
     FAIL() << "no InputError for shards of two plans";
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("different sweep plans"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("only the shards of one sweep"), std::string::npos) << e.what();
   }
 }
 

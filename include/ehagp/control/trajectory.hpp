@@ -32,6 +32,8 @@ struct TrajectoryParams {
   void validate() const;
   // Largest |x_d| over all time (for the stroke check), m; 0 for external (the rig bounds its own).
   double max_abs_position_m() const;
+  // max x_d - min x_d over all time (for the tracking-error bound), m; 0 for external (the bound is off).
+  double range_m() const;
 };
 
 struct ReferenceSample {

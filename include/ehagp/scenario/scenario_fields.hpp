@@ -49,6 +49,8 @@ void visit_scenario_fields(Scenario& s, Visitor&& v) {
   v("divergence", "max_abs_position_m", sim.divergence.max_abs_position_m, "stop when |x| exceeds this, m, > 0");
   v("divergence", "max_abs_velocity_m_s", sim.divergence.max_abs_velocity_m_s, "stop when |x'| exceeds this, m/s, > 0");
   v("divergence", "max_abs_u_V", sim.divergence.max_abs_u_V, "stop when |u| exceeds this, V, > 0");
+  v("divergence", "max_error_per_range", sim.divergence.max_error_per_range,
+    "stop when |x - x_d| exceeds this times the trajectory's range (max x_d - min x_d), >= 0 (0 = off)");
 
   v("sensor", "noise_std_m", s.sensor.noise_std_m, "std of Gaussian position noise, m, >= 0");
   v("sensor", "quantization_m", s.sensor.quantization_m, "position resolution, m, >= 0 (0 = none)");

@@ -29,8 +29,11 @@ namespace ehagp {
 // Runs from x = 0 at t = 0 to duration_s (both ends recorded), or until a
 // divergence bound is crossed (that tick is the last row), or until *stop
 // becomes true (checked before every tick), sending each row to sink.
+// tracking_range_m is the reference's range (TrajectoryParams::range_m) for
+// the tracking-error bound divergence.max_error_per_range; 0 leaves it off.
 RunStatus run_closed_loop(const EhaPlant& plant, const SimulationParams& sim, const SensorParams& sensor,
-                          SimulatedController& controller, TickSink& sink, const std::atomic<bool>* stop = nullptr);
+                          SimulatedController& controller, TickSink& sink, const std::atomic<bool>* stop = nullptr,
+                          double tracking_range_m = 0.0);
 
 // The same run kept whole in memory.
 RunRecord run_closed_loop(const EhaPlant& plant, const SimulationParams& sim, const SensorParams& sensor,

@@ -7,6 +7,7 @@
 #include <atomic>
 #include <cstdint>
 #include <functional>
+#include <string>
 
 #include "ehagp/plant/eha_plant.hpp"
 #include "ehagp/sim/sensor.hpp"
@@ -49,10 +50,16 @@ struct OpenLoopSummary {
   std::uint64_t rows = 0;
   std::uint64_t sqrt_clamps = 0;
   bool interrupted = false;  // *stop became true; the rows sent so far are every step done
+  bool diverged = false;     // a [divergence] bound was crossed (sim/divergence.hpp); that row was the last
+  double diverged_time_s = 0.0;
+  std::string diverged_reason;
 };
 
 // Starts from x = 0 at the first sample's time and ends at the last sample's
-// time, or when *stop becomes true (checked before every plant step).
+// time, when a state is non-finite or beyond the [divergence] bounds (like the
+// closed loop), or when *stop becomes true (checked before every plant step).
+// A change point within 1e-9 h of a grid time is taken at that grid time, so
+// times one ulp off the grid (decimal text) never make a step of 1e-18 s.
 // Throws std::runtime_error for an empty source, a time that does not increase,
 // or a time beyond +-1e9 s (where t + h would round back to t); std::invalid_argument
 // for bad options (a negative or non-finite gain, a bad sensor).

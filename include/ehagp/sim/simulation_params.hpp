@@ -19,8 +19,14 @@ struct DivergenceBounds {
   double max_abs_position_m = 2.0;      // |x| beyond this stops the run
   double max_abs_velocity_m_s = 20.0;   // |x'|
   double max_abs_u_V = 1.0e4;           // |u| (a real valve takes about 10 V)
+  // |x - x_d| beyond this many times the trajectory's range (max x_d - min x_d)
+  // stops the run: a run that has lost the reference is not "completed". 0: off.
+  double max_error_per_range = 2.5;
 
   void validate() const;
+  // The tracking-error bound in m for a trajectory of this range; +inf when off
+  // (ratio 0) or when the reference does not move (range 0).
+  double error_bound_m(double range_m) const;
 };
 
 struct SimulationParams {

@@ -15,8 +15,10 @@ struct MergedRuns {
   std::size_t torn_lines = 0;   // inputs whose cut-short last line was dropped
 };
 
-// InputError when the inputs do not share one header, or give one run index two
-// ids (they are not one sweep), or when a run index is missing (a shard is).
+// InputError when the inputs do not share one header, or their plan.txt
+// (plan_record.hpp) says they are shards of different plans, an unfinished
+// shard, or not every shard 1..N of the plan: the one check that the union is
+// the whole plan, each run index once.
 MergedRuns merge_runs(const std::vector<std::string>& csv_paths);
 
 }  // namespace ehagp

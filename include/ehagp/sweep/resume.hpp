@@ -14,6 +14,7 @@ namespace ehagp {
 struct ResumedRuns {
   std::vector<std::vector<std::string>> rows;  // with the index refreshed from the plan
   bool dropped_torn_line = false;
+  std::size_t complete_bytes = 0;  // of the file, up to the end of its last whole line
 };
 
 ResumedRuns resume_runs(const std::string& csv_path, const std::vector<std::string>& header,

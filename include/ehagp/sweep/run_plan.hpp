@@ -37,6 +37,10 @@ Shard parse_shard(const std::string& text);  // "K/N" with 1 <= K <= N; ConfigEr
 
 std::vector<PlannedRun> plan_runs(const SweepSpec& spec, const Shard& shard = {});
 
+// 16 hex digits identifying the whole (unsharded) plan: the hash of the base
+// scenario as dumped and of every run id in order. Shards of one plan share it.
+std::string plan_fingerprint(const SweepSpec& spec);
+
 // The base with the run's settings applied and its controller selected;
 // ConfigError when a drawn or combined value is not valid.
 Scenario scenario_for(const SweepSpec& spec, const PlannedRun& run);

@@ -39,8 +39,10 @@ std::string runs_csv_text(const RunsTable& table);
 struct LoadedRuns {
   RunsTable table;
   bool dropped_torn_line = false;  // the last line was cut short (the process was killed mid-write)
+  std::size_t complete_bytes = 0;  // bytes of the file up to the end of its last whole line
 };
-// Reads runs.csv; a broken last line is dropped, a broken line elsewhere is an InputError.
+// Reads runs.csv, rows sorted by run index; a broken last line is dropped, a
+// broken line elsewhere is an InputError.
 LoadedRuns read_runs_csv(const std::string& path);
 
 }  // namespace ehagp

@@ -1,10 +1,13 @@
 #pragma once
 // The files of a sweep in DIR, apart from who runs the runs (the thread pool of
-// sweep_runner.hpp, or a Dask cluster from Python): open() resumes from an
-// existing DIR/runs.csv (rows of this plan only) and lists the runs still to
-// do; record() appends one finished row to DIR/runs.csv and flushes it at once
-// (an interruption keeps every finished row); finish() rewrites runs.csv
-// sorted by run index and writes DIR/summary.json, both atomically.
+// sweep_runner.hpp, or a Dask cluster from Python). The journal holds DIR/.lock
+// (folder_lock.hpp) for its life, writes DIR/plan.txt (plan_record.hpp, what
+// sweep-merge checks), resumes from an existing DIR/runs.csv (rows of this plan
+// only) and lists the runs still to do; record() appends one finished row to
+// DIR/runs.csv and flushes it at once (an interruption keeps every finished
+// row). runs.csv is never rewritten, only a torn last line cut off: its rows are
+// in the order they finished (read_runs_csv sorts them). finish() writes
+// DIR/summary.json atomically.
 // run_planned() is one run: the same row whoever calls it, wherever.
 
 #include <atomic>
@@ -12,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "ehagp/sweep/folder_lock.hpp"
 #include "ehagp/sweep/run_plan.hpp"
 #include "ehagp/sweep/runs_table.hpp"
 #include "ehagp/sweep/summary.hpp"
@@ -27,9 +31,10 @@ std::vector<std::string> run_planned(const SweepSpec& spec, const PlannedRun& ru
 
 class SweepJournal {
  public:
-  // Creates out_dir, resumes from out_dir/runs.csv (ConfigError if it holds another plan's runs)
-  // and opens it for appending; throws std::runtime_error if it cannot.
-  SweepJournal(const SweepSpec& spec, std::vector<PlannedRun> plan, const std::string& out_dir);
+  // Creates out_dir and locks it (SweepFolderBusy when another sweep holds it), resumes from
+  // out_dir/runs.csv (ConfigError if it holds another plan's runs), writes out_dir/plan.txt for
+  // `shard` and opens runs.csv for appending; throws std::runtime_error if it cannot.
+  SweepJournal(const SweepSpec& spec, const Shard& shard, std::vector<PlannedRun> plan, const std::string& out_dir);
 
   const std::vector<PlannedRun>& plan() const noexcept { return plan_; }
   // The runs of the plan not yet in runs.csv, in plan order.
@@ -41,11 +46,12 @@ class SweepJournal {
   void record(const std::vector<std::string>& row);
   std::size_t recorded() const noexcept { return recorded_; }
 
-  // Sorted runs.csv and summary.json; returns the table and its summary.
+  // Writes summary.json; returns the table (sorted by run index) and its summary.
   const RunsTable& finish();
   const SweepSummary& summary() const noexcept { return summary_; }
 
  private:
+  FolderLock lock_;  // first: taken before any file of the folder is touched
   std::vector<PlannedRun> plan_;
   std::string csv_path_;
   std::string summary_path_;

@@ -1,8 +1,8 @@
 #pragma once
-// Runs a sweep on a pool of threads into DIR (the files: sweep_journal.hpp): each finished run is appended
-// to DIR/runs.csv and flushed at once (an interruption keeps every finished
-// row), runs already in DIR/runs.csv are skipped, and at the end runs.csv is
-// rewritten sorted by run index and DIR/summary.json written, both atomically.
+// Runs a sweep on a pool of threads into DIR (the files, the lock and plan.txt:
+// sweep_journal.hpp): each finished run is appended to DIR/runs.csv and flushed
+// at once (an interruption keeps every finished row), runs already in
+// DIR/runs.csv are skipped, and at the end DIR/summary.json is written atomically.
 // A run that diverges or cannot be built is a row with its reason; a run cut
 // short by the stop flag is not recorded, so the next invocation reruns it.
 
