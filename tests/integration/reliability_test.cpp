@@ -208,7 +208,7 @@ TEST_F(Reliability, TrackingErrorBoundStopsALostRun) {
   const CliResult r = cli({"run", "--controller", "smc-oracle", "--set", "trajectory.amplitude_m=0.1", "--set",
                            "trajectory.period_s=10", "--out", "lost"});
   EXPECT_EQ(r.code, 3) << r.err;
-  EXPECT_NE(r.err.find("divergence.max_error_per_range = 2.5 x the trajectory's range = 0.5 m"), std::string::npos)
+  EXPECT_NE(r.err.find("divergence.max_error_per_range = 6 x the trajectory's range = 1.2 m"), std::string::npos)
       << r.err;
   // Off (0) restores the old bounds: the run completes.
   const CliResult off = cli({"run", "--controller", "smc-oracle", "--set", "trajectory.amplitude_m=0.1", "--set",

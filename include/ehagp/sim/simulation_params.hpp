@@ -21,7 +21,10 @@ struct DivergenceBounds {
   double max_abs_u_V = 1.0e4;           // |u| (a real valve takes about 10 V)
   // |x - x_d| beyond this many times the trajectory's range (max x_d - min x_d)
   // stops the run: a run that has lost the reference is not "completed". 0: off.
-  double max_error_per_range = 2.5;
+  // 6 = (2 m + 0.4 m) / 0.4 m: for the shipped scenarios' 0.4 m trajectory no
+  // |e| below the position bound can cross it, so no published result changes;
+  // it stops lost runs on smaller trajectories (docs/reliability.md).
+  double max_error_per_range = 6.0;
 
   void validate() const;
   // The tracking-error bound in m for a trajectory of this range; +inf when off
