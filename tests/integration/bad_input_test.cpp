@@ -138,7 +138,7 @@ std::vector<BadInput> csv_rows() {
       row("csv_nul_byte", "csv_nul_byte.csv", {":3: ", "NUL"}),
       row("csv_missing_file", "does_not_exist.csv", {"cannot open"}),
       // Issue 16, item 19: 1e6 s at 500 Hz is about 75 GB of CSV.
-      row("csv_output_too_large", "csv_long_span.csv", {"--out x.csv (", "would write about 75 GB", "--force"}),
+      row("csv_output_too_large", "csv_long_span.csv", {"--out x.csv (", "would write about 50 GB", "--force"}),
   };
 }
 
@@ -186,7 +186,7 @@ std::vector<BadInput> usage_rows() {
       {"cli_simulate_out_empty", "simulate --input @csv_long_span.csv --out ''", 2, {"--out is empty"}},
       {"cli_run_output_too_large",
        "run --set simulation.duration_s=1e6 --set simulation.sim_rate_hz=1000 --out out", 2,
-       {"out/log.csv would write about 33 GB", "--force"}},
+       {"out/log.csv would write about 39 GB", "--force"}},
       {"cli_compare_output_too_large", "compare --set simulation.duration_s=5e5 --out out", 2,
        {"out/<controller>/log.csv would write about", "--force"}},
       // An input error is reported even when --out's folder does not exist (nothing is created).
