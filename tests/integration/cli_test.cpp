@@ -429,7 +429,7 @@ TEST_F(CliTest, SigintDuringALongSimulateExits130AndKeepsTheRowsDone) {
   write("hold.csv", "t,u\n0,1\n1000000,1\n");
   const fs::path err = root_ / "stderr.txt";
   const Interrupted r = interrupt_after(work_, root_ / "stdout.txt", err,
-                                        {"simulate", "--input", "hold.csv", "--out", "x.csv"},
+                                        {"simulate", "--input", "hold.csv", "--out", "x.csv", "--force"},
                                         std::chrono::milliseconds(200));
   ASSERT_TRUE(r.why.empty()) << r.why;
   EXPECT_EQ(r.exit_code, 130) << slurp(err);
