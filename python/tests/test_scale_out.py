@@ -27,7 +27,7 @@ def test_slurm_array_template_then_merge(tmp_path, cli, source_dir):
     assert read_rows(tmp_path / "merged" / "runs.csv") == read_rows(tmp_path / "whole" / "runs.csv")
 
     p = cli("sweep-merge", tmp_path / "partial", shards[0], shards[2])
-    assert p.returncode == 2 and "a shard is missing" in p.stderr
+    assert p.returncode == 2 and "shard(s) 2/3 missing" in p.stderr
 
 
 def test_template_outside_slurm_says_so(tmp_path, source_dir):

@@ -36,6 +36,8 @@ def read_rows(path):
     with open(path, newline="") as f:
         rows = list(csv.reader(f))
     wall = rows[0].index("wall_time_s")
+    # runs.csv is append-only: rows in the order the runs finished; compare them by run index.
+    rows[1:] = sorted(rows[1:], key=lambda r: int(r[0]))
     return [r[:wall] + r[wall + 1:] for r in rows]
 
 
