@@ -67,6 +67,7 @@ std::string sqrt_clamp_warnings(const std::vector<Metrics>& runs) {
   }
   return out.empty() ? out : out + "\n";
 }
+
 std::string literal_section(const Scenario& s, const std::vector<Metrics>& runs) {
   const DerivedQuantities q = derived_quantities(s.plant);
   std::ostringstream os;

@@ -6,10 +6,9 @@
 #include <iostream>
 
 #include "command.hpp"
-#include "ehagp/common/number_format.hpp"
+#include "ehagp/common/text.hpp"
 #include "ehagp/io/atomic_file.hpp"
 #include "ehagp/io/errors.hpp"
-#include "ehagp/common/text.hpp"
 #include "ehagp/io/voltage_csv.hpp"
 #include "ehagp/plant/eha_plant.hpp"
 #include "ehagp/sim/open_loop.hpp"
