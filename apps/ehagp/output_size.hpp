@@ -11,7 +11,7 @@ namespace ehagp::cli {
 // Average bytes of one row, measured on `ehagp run` / `ehagp simulate` output
 // of cobem2019-tuned, 90 s, and a 2 s sine voltage (docs/reliability.md).
 inline constexpr double kLogRowBytes = 390.0;       // log.csv, 21 columns (smc-gp: 392, smc: 322)
-inline constexpr double kSimulateRowBytes = 100.0;  // simulate's CSV, 7 columns (99)
+inline constexpr double kSimulateRowBytes = 136.0;  // simulate's CSV, 8 columns (136.2, docs/reliability.md)
 inline constexpr double kOutputLimitBytes = 20e9;   // without --force
 
 // Adds --force (write above the limit) to cmd.

@@ -138,7 +138,7 @@ std::vector<BadInput> csv_rows() {
       row("csv_nul_byte", "csv_nul_byte.csv", {":3: ", "NUL"}),
       row("csv_missing_file", "does_not_exist.csv", {"cannot open"}),
       // Issue 16, item 19: 1e6 s at 500 Hz is about 75 GB of CSV.
-      row("csv_output_too_large", "csv_long_span.csv", {"--out x.csv (", "would write about 50 GB", "--force"}),
+      row("csv_output_too_large", "csv_long_span.csv", {"--out x.csv (", "would write about 68 GB", "--force"}),
   };
 }
 

@@ -100,7 +100,7 @@ TEST_F(Reliability, FifoOutputIsWrittenNotReplaced) {
   reader.join();
   EXPECT_EQ(r.code, 0) << r.err;
   EXPECT_TRUE(fs::is_fifo(fifo));
-  EXPECT_EQ(received.rfind("t,x,xdot,xddot,u,PL,xv\n", 0), 0U) << received.substr(0, 80);
+  EXPECT_EQ(received.rfind("t,x,xdot,xddot,u,PL,xv,y\n", 0), 0U) << received.substr(0, 80);
   EXPECT_EQ(std::count(received.begin(), received.end(), '\n'), 52);  // header + t = 0 .. 0.1 s at 500 Hz
   EXPECT_FALSE(fs::exists(work_ / "p.partial"));
 }
