@@ -34,6 +34,7 @@ ChildResult run_child(const std::vector<std::string>& argv, const std::atomic<bo
   ChildResult r;
   std::vector<std::string> args = argv;
   std::vector<char*> c_args;
+  c_args.reserve(args.size() + 1);
   for (std::string& a : args) c_args.push_back(a.data());
   c_args.push_back(nullptr);
 

@@ -64,7 +64,7 @@ int sweep(const SweepCliOptions& o) {
   options.keep_logs = o.keep_logs;
   if (!o.shard.empty()) options.shard = parse_shard(o.shard);
   if (o.keep_logs) {
-    check_output_size(static_cast<double>(spec.run_count() / options.shard.count) *
+    check_output_size(static_cast<double>(spec.run_count()) / static_cast<double>(options.shard.count) *
                           static_cast<double>(spec.base.simulation.tick_count()),
                       kLogRowBytes, o.force, options.out_dir + "/runs/<id>/log.csv (--keep-logs)");
   }

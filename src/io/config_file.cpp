@@ -169,7 +169,7 @@ std::string_view line_of(std::string_view text, std::size_t n) {
 // A clearer message than toml++'s for two mistakes people make: a key given
 // twice (toml++ prints a quoted key garbled) and a number beyond double.
 std::string parse_error_message(std::string_view text, const toml::parse_error& e) {
-  const std::string description(e.description());
+  std::string description(e.description());  // returned: not const, so it moves
   const std::string_view line = trim_cell(line_of(text, e.source().begin.line));
   if (description.find("cannot redefine existing") != std::string::npos && !line.empty() && line.front() != '[') {
     std::string key(trim_cell(line.substr(0, line.find('='))));

@@ -14,6 +14,7 @@ std::string shard_text(const Shard& s) { return std::to_string(s.index) + "/" + 
 // The plan.txt beside each runs.csv: one plan, every shard of it present.
 void check_one_complete_plan(const std::vector<std::string>& csv_paths, const std::vector<std::size_t>& rows) {
   std::vector<PlanRecord> plans;
+  plans.reserve(csv_paths.size());
   for (const std::string& p : csv_paths) {
     plans.push_back(read_plan_record((std::filesystem::path(p).parent_path() / kPlanRecordFile).string()));
   }
