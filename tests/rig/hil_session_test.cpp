@@ -37,6 +37,7 @@
 #include "ehagp/scenario/scenario.hpp"
 #include "ehagp/sim/plant_stepper.hpp"
 #include "ehagp/sim/sensor.hpp"
+#include "../integration/cli_process.hpp"  // test::wait_cli
 
 extern char** environ;
 
@@ -75,21 +76,6 @@ pid_t spawn(const std::vector<std::string>& args, const fs::path& out, const fs:
   posix_spawn_file_actions_destroy(&fa);
   EXPECT_EQ(rc, 0) << "cannot start " << args[0];
   return rc == 0 ? pid : -1;
-}
-
-// The exit code, or -1 after killing it when it outlives timeout_s.
-int wait_exit(pid_t pid, double timeout_s) {
-  const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
-  int status = 0;
-  while (waitpid(pid, &status, WNOHANG) == 0) {
-    if (std::chrono::steady_clock::now() > end) {
-      kill(pid, SIGKILL);
-      waitpid(pid, &status, 0);
-      return -1;
-    }
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  }
-  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
 }
 
 std::string read_text(const fs::path& p) {
@@ -175,8 +161,8 @@ TEST(HilSession, TenSecondsOnLoopbackTrackLikeTheOfflineRunWithTheSameDelay) {
                            dir / "loop.out", dir / "loop.err");
   ASSERT_GT(sim, 0);
   ASSERT_GT(loop, 0);
-  EXPECT_EQ(wait_exit(sim, 60.0), 0) << read_text(dir / "sim.err");
-  EXPECT_EQ(wait_exit(loop, 10.0), 0) << read_text(dir / "loop.err");
+  EXPECT_EQ(test::wait_cli(sim, std::chrono::seconds(60)), 0) << read_text(dir / "sim.err");
+  EXPECT_EQ(test::wait_cli(loop, std::chrono::seconds(10)), 0) << read_text(dir / "loop.err");
 
   const RigLog log = read_rig_log(dir / "sim" / "rig.csv");
   ASSERT_EQ(log.t.size(), 1001U);
@@ -215,8 +201,8 @@ TEST(HilSession, WatchdogPutsTheValveAtZeroWithinNPeriodsWhenTheControllerDies) 
   ASSERT_GT(loop, 0);
   std::this_thread::sleep_for(std::chrono::milliseconds(1500));
   kill(loop, SIGKILL);  // no stop datagram, no last 0 V: only the watchdog can close the valve
-  EXPECT_EQ(wait_exit(loop, 10.0), 128 + SIGKILL);
-  EXPECT_EQ(wait_exit(sim, 60.0), 4) << read_text(dir / "sim.err");  // rig::kExitPeerLost
+  EXPECT_EQ(test::wait_cli(loop, std::chrono::seconds(10)), 128 + SIGKILL);
+  EXPECT_EQ(test::wait_cli(sim, std::chrono::seconds(60)), 4) << read_text(dir / "sim.err");  // rig::kExitPeerLost
   const std::string sim_err = read_text(dir / "sim.err");
   EXPECT_NE(sim_err.find("watchdog: no command for 20 periods"), std::string::npos) << sim_err;
 
