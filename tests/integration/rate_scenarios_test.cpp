@@ -12,6 +12,7 @@
 
 #include "ehagp/io/config_file.hpp"
 #include "ehagp/scenario/run_scenario.hpp"
+#include "support/gtest_param_name.hpp"
 
 namespace ehagp {
 namespace {
@@ -58,14 +59,7 @@ TEST_P(RateScenarios, GpStillTracksOnAMismatchedPlant) {
 
 INSTANTIATE_TEST_SUITE_P(Rates, RateScenarios,
                          ::testing::Values("cobem2019-100hz", "cobem2019-100hz-noisy", "cobem2019-500hz",
-                                           "cobem2019-500hz-noisy", "cobem2019-1khz", "cobem2019-1khz-noisy"),
-                         [](const auto& info) {
-                           std::string n = info.param;
-                           for (char& c : n) {
-                             if (c == '-') c = '_';
-                           }
-                           return n;
-                         });
+                                           "cobem2019-500hz-noisy", "cobem2019-1khz", "cobem2019-1khz-noisy"), test::ParamName{});
 
 }  // namespace
 }  // namespace ehagp

@@ -10,6 +10,7 @@
 
 #include "ehagp/io/config_file.hpp"
 #include "ehagp/scenario/run_scenario.hpp"
+#include "support/gtest_param_name.hpp"
 
 namespace ehagp {
 namespace {
@@ -59,14 +60,7 @@ TEST_P(TunedScenarios, HeldInputPriorBeatsThePapersGp) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Reproduction, TunedScenarios,
-                         ::testing::Values("cobem2019-tuned", "cobem2019-noise", "cobem2019-mismatch"),
-                         [](const auto& info) {
-                           std::string name = info.param;
-                           for (char& c : name) {
-                             if (c == '-') c = '_';
-                           }
-                           return name;
-                         });
+                         ::testing::Values("cobem2019-tuned", "cobem2019-noise", "cobem2019-mismatch"), test::ParamName{});
 
 }  // namespace
 }  // namespace ehagp

@@ -21,6 +21,7 @@
 #include "ehagp/io/errors.hpp"
 #include "ehagp/scenario/scenario.hpp"
 #include "ehagp/scenario/scenario_fields.hpp"
+#include "support/gtest_param_name.hpp"
 
 namespace ehagp {
 namespace {
@@ -122,14 +123,7 @@ TEST_P(BuiltinRoundTrip, ShippedConfigFileIsTheDump) {
       << file << " is stale: regenerate it with `ehagp config --scenario " << GetParam() << " --dump`";
 }
 
-INSTANTIATE_TEST_SUITE_P(AllBuiltins, BuiltinRoundTrip, ::testing::ValuesIn(builtin_scenario_names()),
-                         [](const auto& param_info) {
-                           std::string n = param_info.param;
-                           for (char& c : n) {
-                             if (c == '-') c = '_';
-                           }
-                           return n;
-                         });
+INSTANTIATE_TEST_SUITE_P(AllBuiltins, BuiltinRoundTrip, ::testing::ValuesIn(builtin_scenario_names()), test::ParamName{});
 
 TEST(ConfigRoundTrip, BuiltinScenariosAreDistinguishable) {
   // Guards the round-trip test itself: a loader that ignored every key would
