@@ -20,26 +20,17 @@ struct ParamsOptions {
 int params(const ParamsOptions& o) {
   const Scenario s = o.scenario.resolve();
   const DerivedQuantities q = derived_quantities(s.plant);
-  const std::pair<const char*, double> rows[] = {
-      {"a0", q.a.a0},
-      {"a1", q.a.a1},
-      {"a2", q.a.a2},
-      {"omega_h_hz", q.omega_h_hz},
-      {"b_at_rest_left", q.b_at_rest_left},
-      {"b_at_rest_right", q.b_at_rest_right},
-  };
   if (o.json) {
     nlohmann::ordered_json j;  // a non-finite number is written as null
-    for (const auto& [name, value] : rows) j[name] = value;
+    visit_derived_quantities(q, [&](const char* name, double value, const char*) { j[name] = value; });
     std::cout << j.dump() << "\n";
     return kExitOk;
   }
-  const char* units[] = {"1/s^3", "1/s^2", "1/s", "Hz", "m/(s^3 V)", "m/(s^3 V)"};
   std::cout << "plant of scenario " << s.name << " (eqs. 2a-2c, 3)\n";
-  for (std::size_t i = 0; i < std::size(rows); ++i) {
-    std::cout << "  " << std::left << std::setw(16) << rows[i].first << " " << std::right << std::setw(14)
-              << significant(rows[i].second, 6) << "  " << units[i] << "\n";
-  }
+  visit_derived_quantities(q, [](const char* name, double value, const char* unit) {
+    std::cout << "  " << std::left << std::setw(16) << name << " " << std::right << std::setw(14)
+              << significant(value, 6) << "  " << unit << "\n";
+  });
   std::cout << "  control Nyquist  " << std::setw(14) << significant(s.simulation.control_rate_hz / 2.0, 6)
             << "  Hz (control_rate_hz / 2)\n";
   return kExitOk;

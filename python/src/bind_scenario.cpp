@@ -68,12 +68,7 @@ void bind_scenario(py::module_& m) {
   m.def("derived_quantities", [](const Scenario& s) {
         const DerivedQuantities q = derived_quantities(s.plant);
         py::dict d;
-        d["a0"] = q.a.a0;
-        d["a1"] = q.a.a1;
-        d["a2"] = q.a.a2;
-        d["omega_h_hz"] = q.omega_h_hz;
-        d["b_at_rest_left"] = q.b_at_rest_left;
-        d["b_at_rest_right"] = q.b_at_rest_right;
+        visit_derived_quantities(q, [&](const char* name, double value, const char*) { d[name] = value; });
         return d;
       },
       py::arg("scenario"));

@@ -53,4 +53,16 @@ struct DerivedQuantities {
 
 DerivedQuantities derived_quantities(const EhaParams& p);
 
+// The one list of DerivedQuantities' names and units (the CLI's `params` and the
+// Python module's params() both print from it): visit(name, value, unit) per field.
+template <class Visit>
+void visit_derived_quantities(const DerivedQuantities& q, Visit&& visit) {
+  visit("a0", q.a.a0, "1/s^3");
+  visit("a1", q.a.a1, "1/s^2");
+  visit("a2", q.a.a2, "1/s");
+  visit("omega_h_hz", q.omega_h_hz, "Hz");
+  visit("b_at_rest_left", q.b_at_rest_left, "m/(s^3 V)");
+  visit("b_at_rest_right", q.b_at_rest_right, "m/(s^3 V)");
+}
+
 }  // namespace ehagp
