@@ -1,47 +1,22 @@
 #include "ehagp/plant/eha_plant.hpp"
 
-#include <cmath>
-
 namespace ehagp {
 
 EhaPlant::EhaPlant(const EhaParams& params) : params_(params) {
   params_.validate();
   a_ = linear_coefficients(params_);
   flow_gain_ = flow_gain(params_);
-}
-
-double EhaPlant::spool_position(double u_V) const {
-  // Asymmetric dead zone (Bessa et al. 2010).
-  if (u_V <= params_.deadzone_left_V) return params_.valve_gain_left_m_V * (u_V - params_.deadzone_left_V);
-  if (u_V >= params_.deadzone_right_V) return params_.valve_gain_right_m_V * (u_V - params_.deadzone_right_V);
-  return 0.0;
+  // The divisions of eq. (3) by Ap (in PL) and by rho, once here instead of at every evaluation.
+  const double area_density = params_.piston_area_m2 * params_.fluid_density_kg_m3;
+  root_.supply = params_.supply_pressure_Pa / params_.fluid_density_kg_m3;
+  root_.mass = params_.load_mass_kg / area_density;
+  root_.damping = params_.load_damping_Ns_m / area_density;
+  root_.stiffness = params_.load_stiffness_N_m / area_density;
 }
 
 double EhaPlant::load_pressure(const State& x) const {
   return (params_.load_mass_kg * x[2] + params_.load_damping_Ns_m * x[1] + params_.load_stiffness_N_m * x[0]) /
          params_.piston_area_m2;
-}
-
-double EhaPlant::flow_root(const State& x, double xv, bool* clamped) const {
-  const double sign = (xv > 0.0) ? 1.0 : ((xv < 0.0) ? -1.0 : 0.0);
-  const double drop = params_.supply_pressure_Pa - sign * load_pressure(x);  // eq. (3), bracket
-  *clamped = !(drop >= 0.0);  // also catches a NaN drop
-  return *clamped ? 0.0 : std::sqrt(drop / params_.fluid_density_kg_m3);
-}
-
-double EhaPlant::jerk(const State& x, double u_V, PlantDiagnostics* diag) const {
-  const double xv = spool_position(u_V);
-  double flow_term = 0.0;
-  if (xv != 0.0) {
-    bool clamped = false;
-    flow_term = flow_gain_ * xv * flow_root(x, xv, &clamped);  // b(x,u) [u - d(u)], eqs. (1), (3)
-    if (clamped && diag != nullptr) ++diag->sqrt_clamps;
-  }
-  return -a_.a0 * x[0] - a_.a1 * x[1] - a_.a2 * x[2] + flow_term;  // eq. (1)
-}
-
-State EhaPlant::derivatives(const State& x, double u_V, PlantDiagnostics* diag) const {
-  return State(x[1], x[2], jerk(x, u_V, diag));
 }
 
 double EhaPlant::input_gain(const State& x, double u_V) const {
