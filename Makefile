@@ -1,5 +1,5 @@
 # The README's two commands are `make demo` and `make test`; everything else is a helper.
-.PHONY: deps configure build test install test-sanitize test-threads demo figures results experiments bench clean
+.PHONY: deps configure build test install test-sanitize test-threads demo figures results experiments bench clean clean-out
 
 deps:
 	@bash scripts/install_deps.sh
@@ -58,5 +58,9 @@ experiments: build
 bench: build
 	@for b in build/release/bin/bench_*; do echo "== $$b"; $$b; done
 
+# Build outputs only: out/ holds the user's runs (README) and stays; `make clean-out` removes it.
 clean:
-	@rm -rf build out
+	@rm -rf build
+
+clean-out:
+	@rm -rf out

@@ -1,91 +1,55 @@
 #!/usr/bin/python3
-"""The paper's Figures 2 and 3 from the output folder of `ehagp compare`.
+"""The paper's Figures 2 and 3 from output folders of `ehagp compare`, all in one process.
 
-Usage: /usr/bin/python3 tools/plot_figures.py DIR [--out OUTDIR] [--zoom T0]
+Usage: /usr/bin/python3 tools/plot_figures.py DIR... [--out OUTDIR] [--zoom T0]
 
-DIR holds <controller>/log.csv and <controller>/metrics.json for any of smc, smc-gp and smc-oracle. Writes into
-OUTDIR (default DIR), each as .png and .pdf:
-  fig2a_tracking     true position x of each controller and the reference xd vs t
+Each DIR holds <controller>/log.csv and <controller>/metrics.json for any of smc, smc-gp and smc-oracle. Writes into
+OUTDIR (default DIR; --out only with one DIR), each as .png and .pdf:
+  fig2a_tracking     true position x of each controller, and the reference xd on top (dashed), vs t
   fig2b_control      control voltage u of each controller vs t
   fig3a_error        tracking error e vs t, one panel per controller
-  fig3b_disturbance  SMC+GPR only: true d, GP estimate d_hat and d_hat +- 2 sigma_d over the run and over a 2 s
-                     window from T0 (default 10 s), and d_hat - d against +- 2 sigma_d
+  fig3b_disturbance  SMC+GPR only: true d and the GP estimate d_hat over the run (top) and over a 2 s window from T0
+                     (default 10 s, middle; the window is shaded in the top panel), and d_hat - d against
+                     +- 2 sigma_d (bottom); the band is drawn and in the legend of a panel only where it is visible
 A diverged run is marked by a dotted vertical line and "diverged at t = ..." in the legend; the y-limits of the
-shared panels come from the runs that did not diverge. Exit status 2 if DIR holds no log.csv.
-Uses Debian's numpy and matplotlib.
+shared panels come from the runs that did not diverge. Exit status 2 if a DIR holds no log.csv, 3 without
+matplotlib (tools/figure_setup.py). Uses Debian's numpy and matplotlib.
 """
 import argparse
-import json
-import os
 import pathlib
 import sys
 
-import matplotlib
+import figure_setup  # noqa: I100  (first: exits 3 without matplotlib)
+from figure_setup import plt, save, set_ylim
+import numpy as np
+from run_logs import LABELS, RunError, diverged, load_run, readable
 
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
-
-import record_schema  # noqa: E402  (tools/record_schema.py: the log.schema.json beside each log.csv)
-
-CONTROLLERS = {  # folder: (label, line style); the oracle is a comparison bound, not in the paper
-    "smc": ("SMC", dict(color="C0", lw=1.0)),
-    "smc-gp": ("SMC+GPR", dict(color="C3", lw=1.0)),
-    "smc-oracle": ("SMC+oracle", dict(color="0.45", lw=0.9, ls="--")),
+STYLES = {  # controller: line style; the oracle is a comparison bound, not in the paper
+    "smc": dict(color="C0", lw=1.0),
+    "smc-gp": dict(color="C3", lw=1.0),
+    "smc-oracle": dict(color="0.45", lw=0.9, ls="--"),
 }
 COLUMNS = ("t", "x", "xd", "u", "e", "d_true", "d_hat", "sigma_d")  # the log columns drawn (log.schema.json)
-REFERENCE = dict(color="k", lw=0.8, ls=":")
+REFERENCE = dict(color="k", lw=0.9, ls=(0, (4, 2)), zorder=5)  # dashed, on top of the runs that track it
 WIDTH = 3.5  # in, one paper column
 ZOOM_S = 2.0  # length of the window of fig3b's second panel
-
-plt.rcParams.update({"font.size": 8, "axes.labelsize": 8, "legend.fontsize": 7, "xtick.labelsize": 7,
-                     "ytick.labelsize": 7, "lines.linewidth": 1.0, "axes.linewidth": 0.6, "legend.framealpha": 0.85,
-                     "axes.formatter.limits": (-3, 4), "pdf.fonttype": 42})
+VISIBLE = 0.01  # a band narrower than this share of its panel's height cannot be seen
 
 
 def load(folder):
-    """Runs in DIR, in the order of CONTROLLERS: dicts with name, label, style, log (structured array), metrics."""
+    """Runs in a compare folder, in compare's order: dicts with name, label, style, log, metrics (run_logs)."""
     runs = []
-    for name, (label, style) in CONTROLLERS.items():
-        csv = folder / name / "log.csv"
-        if not csv.is_file():
-            continue
-        fields = record_schema.log_fields(csv)
-        missing = [c for c in COLUMNS if fields is not None and c not in fields]
-        if missing:
-            sys.exit(f"plot_figures: {csv}: its log.schema.json has no column {', '.join(missing)}")
-        log = np.atleast_1d(np.genfromtxt(csv, delimiter=",", names=True))
-        metrics_file = folder / name / "metrics.json"
-        metrics = json.loads(metrics_file.read_text()) if metrics_file.is_file() else {}
-        if metrics.get("diverged"):
-            label += f"\n(diverged at t = {metrics['diverged_time_s']:.2f} s)"
-        runs.append(dict(name=name, label=label, style=style, log=log, metrics=metrics))
+    for name in LABELS:
+        if (folder / name / "log.csv").is_file():
+            run = load_run(folder / name, COLUMNS)
+            run["style"] = STYLES[name]
+            runs.append(run)
     return runs
-
-
-def diverged(run):
-    return bool(run["metrics"].get("diverged"))
 
 
 def mark_divergence(ax, run):
     if diverged(run):
         ax.axvline(run["metrics"]["diverged_time_s"], color=run["style"]["color"], lw=0.7, ls=":")
-
-
-def readable(run):
-    """Rows of a run to scale the axes on: all of them, or for a diverged run those before 80 % of its duration."""
-    t = run["log"]["t"]
-    return t <= 0.8 * run["metrics"]["diverged_time_s"] if diverged(run) else np.ones_like(t, dtype=bool)
-
-
-def set_ylim(ax, arrays, pad=0.06):
-    """y-limits spanning the given arrays, padded; nothing if they are empty."""
-    values = np.concatenate([a[np.isfinite(a)] for a in arrays]) if arrays else np.empty(0)
-    if not values.size:
-        return
-    lo, hi = values.min(), values.max()
-    span = hi - lo if hi > lo else max(abs(hi), 1e-12)
-    ax.set_ylim(lo - pad * span, hi + pad * span)
 
 
 def shared_ylim(ax, runs, key, scale=1.0, extra=()):
@@ -114,29 +78,23 @@ def legend_above(ax, ncol=2):
               handlelength=1.8, columnspacing=1.0)
 
 
-def save(fig, out, stem):
+def save_both(fig, out, stem):
     fig.tight_layout(pad=0.3)
-    for ext in ("png", "pdf"):
-        # Written as NAME.partial, then renamed: a killed run never leaves a half-written figure.
-        final = out / f"{stem}.{ext}"
-        partial = out / f"{stem}.{ext}.partial"
-        fig.savefig(partial, dpi=200, format=ext)
-        os.replace(partial, final)
-    plt.close(fig)
+    save(fig, out / f"{stem}.png", out / f"{stem}.pdf")
 
 
 def fig2a_tracking(runs, out):
     fig, ax = plt.subplots(figsize=(WIDTH, 2.5))
-    ref = max(runs, key=lambda r: r["log"].size)["log"]  # the longest log carries the whole reference
-    ax.plot(ref["t"], 1e3 * ref["xd"], label="reference $x_d$", **REFERENCE)
+    ref = max(runs, key=lambda r: len(r["log"]["t"]))["log"]  # the longest log carries the whole reference
     for r in runs:
         ax.plot(r["log"]["t"], 1e3 * r["log"]["x"], label=r["label"], **r["style"])
         mark_divergence(ax, r)
+    ax.plot(ref["t"], 1e3 * ref["xd"], label="reference $x_d$", **REFERENCE)
     shared_ylim(ax, runs, "x", 1e3, extra=[1e3 * ref["xd"]])
     time_axis(ax, runs)
     ax.set_ylabel("x (mm)")
     legend_above(ax)
-    save(fig, out, "fig2a_tracking")
+    save_both(fig, out, "fig2a_tracking")
 
 
 def fig2b_control(runs, out):
@@ -148,7 +106,7 @@ def fig2b_control(runs, out):
     time_axis(ax, runs)
     ax.set_ylabel("u (V)")
     legend_above(ax)
-    save(fig, out, "fig2b_control")
+    save_both(fig, out, "fig2b_control")
 
 
 def fig3a_error(runs, out):
@@ -166,58 +124,70 @@ def fig3a_error(runs, out):
         ax.set_ylabel("e (mm)")
         ax.legend(loc="best")
     time_axis(axes[-1, 0], runs)
-    save(fig, out, "fig3a_error")
+    save_both(fig, out, "fig3a_error")
+
+
+def band_visible(ax, two_sigma):
+    """Whether a band of half-width two_sigma shows on ax: its median width at least VISIBLE of the y-range."""
+    lo, hi = ax.get_ylim()
+    return two_sigma.size > 0 and 2.0 * np.median(two_sigma) >= VISIBLE * (hi - lo)
 
 
 def fig3b_disturbance(run, out, zoom_t0):
-    """True d, d_hat and the 2 sigma band over the run (top) and over a ZOOM_S window (middle, shaded on top);
-    the estimation error d_hat - d against the band (bottom), where a band much narrower than d shows at all."""
+    """True d and d_hat over the run (top) and over a ZOOM_S window (middle, its interval shaded on top), with the
+    2 sigma band where it can be seen; the estimation error d_hat - d against the band (bottom), where a band much
+    narrower than d shows at all."""
     log = run["log"]
     t, d, d_hat, two_sigma = log["t"], log["d_true"], log["d_hat"], 2.0 * log["sigma_d"]
     t0 = min(zoom_t0, max(t[readable(run)][-1] - ZOOM_S, 0.0))  # a diverged run: the window ends before the blow-up
     fig, (top, middle, bottom) = plt.subplots(3, 1, figsize=(WIDTH, 5.0))
+    band_label = r"$\hat d \pm 2\sigma_d$"
+    hidden = []
     for ax, shown in ((top, np.ones_like(t, dtype=bool)), (middle, (t >= t0) & (t <= t0 + ZOOM_S))):
         ts, lo, hi = t[shown], (d_hat - two_sigma)[shown], (d_hat + two_sigma)[shown]
-        ax.fill_between(ts, lo, hi, color="C3", alpha=0.25, lw=0, label=r"$\hat d \pm 2\sigma_d$")
         ax.plot(ts, d[shown], color="k", lw=1.1, label="true $d$")
         ax.plot(ts, d_hat[shown], color="C3", lw=0.7, label=r"GP estimate $\hat d$")
         ax.set_xlim(ts[0], ts[-1])
         rows = readable(run)[shown]
         set_ylim(ax, [d[shown][rows], lo[rows], hi[rows]])
+        if band_visible(ax, two_sigma[shown][rows]):
+            ax.fill_between(ts, lo, hi, color="C3", alpha=0.25, lw=0, label=band_label)
+        else:
+            hidden.append(ax)
         ax.set_ylabel(r"d (m/s$^3$)")
     mark_divergence(top, run)
-    top.axvspan(t0, t0 + ZOOM_S, color="0.88", zorder=0)
+    top.axvspan(t0, t0 + ZOOM_S, color="0.88", zorder=0, label="window of the middle panel")
     top.text(0.01, 0.97, run["label"], transform=top.transAxes, va="top", fontsize=7,
              bbox=dict(facecolor="white", edgecolor="none", alpha=0.8, pad=1.0))
-    legend_above(top, ncol=3)
-    bottom.fill_between(t, -two_sigma, two_sigma, color="C3", alpha=0.25, lw=0)
-    bottom.plot(t, d_hat - d, color="C3", lw=0.7)
+    middle.text(0.01, 0.97, f"t = {t0:g} to {t0 + ZOOM_S:g} s (shaded above)", transform=middle.transAxes,
+                va="top", fontsize=7, bbox=dict(facecolor="white", edgecolor="none", alpha=0.8, pad=1.0))
+    if hidden:  # say where the band went rather than list an invisible one
+        middle.text(0.99, 0.03, r"$2\sigma_d$ band too narrow to see here: see below", transform=middle.transAxes,
+                    ha="right", va="bottom", fontsize=6, color="C3")
+    legend_above(top, ncol=2)
+    bottom.fill_between(t, -two_sigma, two_sigma, color="C3", alpha=0.25, lw=0, label=r"$\pm 2\sigma_d$")
+    bottom.plot(t, d_hat - d, color="C3", lw=0.7, label=r"$\hat d - d$")
     bottom.axhline(0.0, color="0.5", lw=0.5)
     bottom.set_xlim(0.0, t[-1])
     mark_divergence(bottom, run)
     set_ylim(bottom, [(d_hat - d)[readable(run)], two_sigma[readable(run)], -two_sigma[readable(run)]])
     bottom.set_ylabel(r"$\hat d - d$ (m/s$^3$)")
+    bottom.legend(loc="lower right", ncol=2)
     if "two_sigma_coverage" in run["metrics"]:
         coverage = 100.0 * run["metrics"]["two_sigma_coverage"]
         bottom.text(0.01, 0.97, rf"$|\hat d - d| \leq 2\sigma_d$ in {coverage:.1f} % of the ticks",
                     transform=bottom.transAxes, va="top", fontsize=7,
                     bbox=dict(facecolor="white", edgecolor="none", alpha=0.8, pad=1.0))
     bottom.set_xlabel("t (s)")
-    save(fig, out, "fig3b_disturbance")
+    save_both(fig, out, "fig3b_disturbance")
 
 
-def main():
-    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    p.add_argument("dir", type=pathlib.Path, help="output folder of `ehagp compare`")
-    p.add_argument("--out", type=pathlib.Path, help="folder for the figures (default: DIR)")
-    p.add_argument("--zoom", type=float, default=10.0, metavar="T0",
-                   help=f"start of fig3b's {ZOOM_S:g} s window, s (default: 10)")
-    a = p.parse_args()
-    runs = load(a.dir)
+def draw(folder, out, zoom):
+    """The figures of one compare folder into out; 2 when it holds no run."""
+    runs = load(folder)
     if not runs:
-        print(f"plot_figures: no {{{','.join(CONTROLLERS)}}}/log.csv in {a.dir}", file=sys.stderr)
+        print(f"plot_figures: no {{{','.join(LABELS)}}}/log.csv in {folder}", file=sys.stderr)
         return 2
-    out = a.out or a.dir
     out.mkdir(parents=True, exist_ok=True)
     fig2a_tracking(runs, out)
     fig2b_control(runs, out)
@@ -225,12 +195,31 @@ def main():
     written = ["fig2a_tracking", "fig2b_control", "fig3a_error"]
     gp = [r for r in runs if r["name"] == "smc-gp"]
     if gp:
-        fig3b_disturbance(gp[0], out, a.zoom)
+        fig3b_disturbance(gp[0], out, zoom)
         written.append("fig3b_disturbance")
     else:
-        print(f"plot_figures: no smc-gp/log.csv in {a.dir}; fig3b_disturbance not drawn", file=sys.stderr)
+        print(f"plot_figures: no smc-gp/log.csv in {folder}; fig3b_disturbance not drawn", file=sys.stderr)
     print(f"plot_figures: wrote {', '.join(written)} (.png, .pdf) to {out}", file=sys.stderr)
     return 0
+
+
+def main():
+    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    p.add_argument("dirs", type=pathlib.Path, nargs="+", metavar="DIR", help="output folder of `ehagp compare`")
+    p.add_argument("--out", type=pathlib.Path, help="folder for the figures (default: DIR; only with one DIR)")
+    p.add_argument("--zoom", type=float, default=10.0, metavar="T0",
+                   help=f"start of fig3b's {ZOOM_S:g} s window, s (default: 10)")
+    a = p.parse_args()
+    if a.out and len(a.dirs) > 1:
+        p.error("--out takes one DIR: each DIR's figures go into it")
+    status = 0
+    for folder in a.dirs:
+        try:
+            status = max(status, draw(folder, a.out or folder, a.zoom))
+        except RunError as e:
+            print(f"plot_figures: {e}", file=sys.stderr)
+            status = 2
+    return status
 
 
 if __name__ == "__main__":

@@ -9,7 +9,9 @@ Reads DIR/runs.csv and writes into OUTDIR (default DIR):
   heatmap_<metric>_<ctrl>.png for two or more grid axes: the median of the metric over the first two grid
                               axes (other axes and samples pooled), one figure per controller
 Axis labels, units and scales come from the metrics schema (`ehagp schema --json`, tools/record_schema.py): a
-metric with a table label is drawn in its shown unit (errors in mm). The count of diverged and failed runs of each box is written under it.
+metric with a table label is drawn in its shown unit (errors in mm); a grid axis is labelled by its field's doc
+(`ehagp config --dump`) and the unit its key ends in (metres in mm or µm when small), the key below it. The box
+plot has one panel per controller with its own y-scale; above a box, "n/m" counts its runs that did not complete.
 Exit status 2 if DIR has no runs.csv. Uses Debian's numpy and matplotlib.
 """
 import argparse
@@ -27,6 +29,7 @@ import numpy as np  # noqa: E402
 import record_schema  # noqa: E402  (tools/record_schema.py: `ehagp schema --json`)
 
 METRICS = {}  # name -> field of the metrics schema, filled in main()
+SCENARIO_DOCS = {}  # section.key -> doc of the scenario field (`ehagp config --dump`), filled in main()
 
 LABELS = {"smc": "SMC", "smc-gp": "SMC+GPR", "smc-oracle": "SMC+oracle"}
 COLORS = {"smc": "C0", "smc-gp": "C3", "smc-oracle": "0.5"}
@@ -67,41 +70,74 @@ def use_log(data):
     return flat.size > 0 and flat.max() / flat.min() > 100
 
 
+UNITS = {"m": "m", "s": "s", "hz": "Hz", "kg": "kg", "Pa": "Pa", "V": "V"}  # a scenario key's unit suffix
+SMALLER = ((1e-3, "µm", 1e6), (1.0, "mm", 1e3))  # metres shown in the first unit whose bound exceeds every value
+
+
+def grid_axis(key, values):
+    """The axis label of a grid key and its tick labels: the field's doc from `ehagp config --dump` with the unit
+    its key ends in (metres in mm or µm when the values are small), and the key itself below in brackets."""
+    doc = SCENARIO_DOCS.get(key, "")
+    suffix = key.rsplit("_", 1)[-1] if "_" in key else ""
+    unit = UNITS.get(suffix, "")
+    parts = [part for part in doc.split(", ")]
+    description = ", ".join(parts[:parts.index(unit)] if unit in parts else parts[:1]) or key
+    numbers = []
+    for v in values:
+        try:
+            numbers.append(float(v))
+        except ValueError:
+            numbers = None
+            break
+    scale = 1.0
+    if unit == "m" and numbers:
+        biggest = max(abs(v) for v in numbers)
+        for bound, shown, factor in SMALLER:
+            if biggest < bound:
+                unit, scale = shown, factor
+                break
+    ticks = [f"{scale * v:g}" for v in numbers] if numbers else list(values)
+    return f"{description}" + (f" ({unit})" if unit else "") + f"\n[{key}]", ticks
+
+
 def box_plot(rows, grid, metric, out):
+    """One panel per controller (its own y-scale, so every box shows), one box per value of the first grid axis;
+    above each box the count of its runs that did not complete (diverged or failed) out of all."""
     scale, label = scaled(metric)
     controllers = order(r["controller"] for r in rows)
     groups = order(r["grid:" + grid[0]] for r in rows) if grid else [None]
-    fig, ax = plt.subplots(figsize=(min(7.2, max(3.5, 0.35 * len(groups) * len(controllers) + 1.5)), 2.6))
-    width = 0.8 / len(controllers)
-    data_all = []
-    for ci, c in enumerate(controllers):
+    fig, axes = plt.subplots(len(controllers), 1, sharex=True, squeeze=False,
+                             figsize=(min(7.2, max(3.5, 0.6 * len(groups) + 1.8)), 0.9 + 1.5 * len(controllers)))
+    for ax, c in zip(axes[:, 0], controllers):
+        data = []
         for gi, g in enumerate(groups):
             sel = [r for r in rows if r["controller"] == c and (g is None or r["grid:" + grid[0]] == g)]
-            data = values(sel, metric, scale)
-            data_all.append(data)
-            x = gi + (ci - (len(controllers) - 1) / 2) * width
-            if data.size:
-                ax.boxplot([data], positions=[x], widths=width * 0.85, patch_artist=True, showfliers=True,
-                           flierprops=dict(markersize=2), medianprops=dict(color="k", lw=0.8),
-                           boxprops=dict(facecolor=COLORS.get(c, "C2"), alpha=0.6, lw=0.6))
+            data.append(values(sel, metric, scale))
             bad = sum(r["status"] != "ok" for r in sel)
             if bad:
-                ax.annotate(f"{bad}\u2717", (x, 0), xycoords=("data", "axes fraction"), xytext=(0, 2),
+                ax.annotate(f"{bad}/{len(sel)} \u2717", (gi, 1.0), xycoords=("data", "axes fraction"), xytext=(0, 1),
                             textcoords="offset points", ha="center", va="bottom", fontsize=6, color="C3")
-    if use_log(data_all):
-        ax.set_yscale("log")
-    ax.set_xticks(range(len(groups)) if grid else [])
+        shown = [(gi, d) for gi, d in enumerate(data) if d.size]
+        if shown:
+            ax.boxplot([d for _, d in shown], positions=[gi for gi, _ in shown], widths=0.55, patch_artist=True,
+                       showfliers=True, flierprops=dict(markersize=2, markeredgewidth=0.5),
+                       medianprops=dict(color="k", lw=1.0), whiskerprops=dict(lw=0.7), capprops=dict(lw=0.7),
+                       boxprops=dict(facecolor=COLORS.get(c, "C2"), alpha=0.6, lw=0.6))
+        if use_log(data):
+            ax.set_yscale("log")
+        ax.set_ylabel(f"{LABELS.get(c, c)}\n{label}", fontsize=7)
+        ax.grid(axis="y", lw=0.3, alpha=0.5)
+    bottom = axes[-1, 0]
+    bottom.set_xlim(-0.6, len(groups) - 0.4)
+    bottom.set_xticks(range(len(groups)) if grid else [])
     if grid:
-        ax.set_xticklabels(groups)
-    ax.set_xlim(-0.6, len(groups) - 0.4)
-    if grid:
-        ax.set_xlabel(grid[0])
-    ax.set_ylabel(label)
-    handles = [plt.Rectangle((0, 0), 1, 1, fc=COLORS.get(c, "C2"), alpha=0.6) for c in controllers]
-    ax.legend(handles, [LABELS.get(c, c) for c in controllers], loc="lower center", bbox_to_anchor=(0.5, 1.0),
-              ncol=len(controllers), frameon=False)
-    ax.grid(axis="y", lw=0.3, alpha=0.5)
-    fig.tight_layout()
+        axis_label, ticks = grid_axis(grid[0], groups)
+        bottom.set_xticklabels(ticks)
+        bottom.set_xlabel(axis_label)
+    if any(r["status"] != "ok" for r in rows):
+        fig.text(0.01, 0.005, "n/m \u2717: n of the m runs of that box did not complete (diverged or failed)",
+                 fontsize=6, color="C3", va="bottom")
+    fig.tight_layout(rect=(0, 0.03, 1, 1))
     path = out / f"box_{metric}.png"
     fig.savefig(path, dpi=150)
     plt.close(fig)
@@ -132,12 +168,14 @@ def heat_maps(rows, grid, metric, out):
                 text = "div." if not np.isfinite(z[i, j]) else f"{z[i, j]:.3g}"
                 ax.text(j, i, text, ha="center", va="center", fontsize=6,
                         color="w" if np.isfinite(z[i, j]) and im.norm(z[i, j]) < 0.5 else "k")
+        x_label, x_ticks = grid_axis(grid[1], xs)
+        y_label, y_ticks = grid_axis(grid[0], ys)
         ax.set_xticks(range(len(xs)))
-        ax.set_xticklabels(xs)
+        ax.set_xticklabels(x_ticks)
         ax.set_yticks(range(len(ys)))
-        ax.set_yticklabels(ys)
-        ax.set_xlabel(grid[1])
-        ax.set_ylabel(grid[0])
+        ax.set_yticklabels(y_ticks)
+        ax.set_xlabel(x_label)
+        ax.set_ylabel(y_label)
         ax.set_title(f"{LABELS.get(c, c)}: median {label}", fontsize=8)
         fig.colorbar(im, ax=ax, fraction=0.05)
         fig.tight_layout()
@@ -157,6 +195,7 @@ def main():
                                    "build/release/bin/ehagp)")
     a = p.parse_args()
     METRICS.update(record_schema.by_name(record_schema.load(a.ehagp)["metrics"]))
+    SCENARIO_DOCS.update(record_schema.scenario_docs(a.ehagp))
     numeric = [n for n, f in METRICS.items() if f["format"] in ("number", "count")]
     if a.metric not in numeric:
         print(f"plot_sweep: --metric {a.metric} is not a metric: allowed are {', '.join(numeric)}", file=sys.stderr)

@@ -42,3 +42,15 @@ def log_fields(log_csv):
     """The columns of a log.csv from the log.schema.json beside it (name -> field), or None without one."""
     sidecar = pathlib.Path(log_csv).with_name("log.schema.json")
     return by_name(json.loads(sidecar.read_text())["fields"]) if sidecar.is_file() else None
+
+
+def scenario_docs(ehagp=None):
+    """section.key -> the doc of every scenario field, from `ehagp config --dump` (lines "key = value  # doc")."""
+    out = subprocess.run([ehagp or cli_path(), "config", "--dump"], check=True, capture_output=True, text=True)
+    docs, section = {}, ""
+    for line in out.stdout.splitlines():
+        if line.startswith("["):
+            section = line.strip("[] ")
+        elif " = " in line and " # " in line:
+            docs[f"{section}.{line.split(' = ', 1)[0].strip()}"] = line.split(" # ", 1)[1].strip()
+    return docs

@@ -22,7 +22,12 @@ int params(const ParamsOptions& o) {
   const DerivedQuantities q = derived_quantities(s.plant);
   if (o.json) {
     nlohmann::ordered_json j;  // a non-finite number is written as null
-    visit_derived_quantities(q, [&](const char* name, double value, const char*) { j[name] = value; });
+    nlohmann::ordered_json units;
+    visit_derived_quantities(q, [&](const char* name, double value, const char* unit) {
+      j[name] = value;
+      units[name] = unit;
+    });
+    j["units"] = units;
     std::cout << j.dump() << "\n";
     return kExitOk;
   }
@@ -42,7 +47,7 @@ void add_params_command(CLI::App& app, Action& action) {
   auto opts = std::make_shared<ParamsOptions>();
   CLI::App* cmd = app.add_subcommand("params", "print a0, a1, a2, the hydraulic frequency and the input gain at rest");
   opts->scenario.add_to(*cmd, "cobem2019");
-  cmd->add_flag("--json", opts->json, "print one JSON object");
+  cmd->add_flag("--json", opts->json, "print one JSON object: the numbers, then \"units\": {name: unit}");
   cmd->callback([opts, &action] { action = [opts] { return params(*opts); }; });
 }
 

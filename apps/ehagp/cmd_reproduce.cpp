@@ -133,13 +133,16 @@ int reproduce(const ReproduceOptions& o) {
   std::vector<Metrics> tuned_runs;
   std::error_code ignored;
   fs::remove(fs::path(o.out) / "report.md", ignored);  // never left beside the results of another run
-  bool figures_failed = false;
+  std::vector<std::string> dirs;
   for (const Scenario* s : {&literal, &tuned}) {
-    CompareResult r = compare_to_dir(*s, (fs::path(o.out) / s->name).string(), stop, !o.no_figures, std::cerr);
-    figures_failed = figures_failed || r.figures == FigureResult::kFailed;
+    dirs.push_back((fs::path(o.out) / s->name).string());
+    CompareResult r = compare_to_dir(*s, dirs.back(), stop, false, std::cerr);
     (s == &literal ? literal_runs : tuned_runs) = r.runs;
     all.insert(all.end(), r.runs.begin(), r.runs.end());
   }
+  // Both scenarios' figures by one Python process (one start of matplotlib).
+  const FigureResult figures = o.no_figures || stop.load() ? FigureResult::kNotAsked : draw_figures(dirs, stop, std::cerr);
+  const bool figures_failed = figures == FigureResult::kFailed;
   if (stop.load()) {
     std::cerr << "reproduce: interrupted; the runs finished so far are in " << o.out << "\n";
     return kExitInterrupted;
@@ -149,7 +152,8 @@ int reproduce(const ReproduceOptions& o) {
   report << "# Reproduction of Baumann, Lima, Bessa (COBEM 2019)\n\n"
          << "Written by `ehagp reproduce --out " << o.out << "`; every number below comes from the logs in this "
          << "folder (`<scenario>/<controller>/log.csv`, `metrics.json`).\n\n"
-         << "## Results\n\n" << table << "\n" << sqrt_clamp_warnings(all)
+         << "## Results\n\n" << table << "\nThe columns, as `ehagp schema --json` lists them:\n\n"
+         << metrics_table_legend() << "\n" << sqrt_clamp_warnings(all)
          << literal_section(literal, literal_runs) << tuned_section(literal, tuned, tuned_runs)
          << "## Figures (scenario `" << tuned.name << "`)\n\n";
   for (const std::string& f : figure_stems()) report << "![" << f << "](" << tuned.name << "/" << f << ".png)\n";

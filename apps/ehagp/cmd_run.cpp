@@ -24,6 +24,7 @@ struct RunOptions {
 struct CompareOptions {
   ScenarioOptions scenario;
   std::string out = "out/compare";
+  std::vector<std::string> controllers;  // empty: every controller
   bool no_figures = false;
   bool force = false;
 };
@@ -73,10 +74,11 @@ int run(const RunOptions& o) {
 int compare(const CompareOptions& o) {
   const Scenario s = o.scenario.resolve();
   s.validate();
-  check_output_size(static_cast<double>(controller_names().size() * s.simulation.tick_count()), kLogRowBytes, o.force,
+  const std::size_t runs = o.controllers.empty() ? controller_names().size() : o.controllers.size();
+  check_output_size(static_cast<double>(runs * s.simulation.tick_count()), kLogRowBytes, o.force,
                     o.out + "/<controller>/log.csv");
   const auto& stop = install_interrupt_handler();
-  const CompareResult r = compare_to_dir(s, o.out, stop, !o.no_figures, std::cerr, o.scenario.sets);
+  const CompareResult r = compare_to_dir(s, o.out, stop, !o.no_figures, std::cerr, o.scenario.sets, o.controllers);
   std::cout << metrics_table(r.runs);
   report_stops(r.runs, o.out, true);
   if (stop.load() || r.figures == FigureResult::kInterrupted) {
@@ -101,10 +103,13 @@ void add_run_command(CLI::App& app, Action& action) {
 
 void add_compare_command(CLI::App& app, Action& action) {
   auto opts = std::make_shared<CompareOptions>();
-  CLI::App* cmd = app.add_subcommand("compare", "smc, smc-gp and smc-oracle side by side, with the paper's figures");
+  CLI::App* cmd = app.add_subcommand("compare", "smc, smc-gp and smc-oracle (or --controllers) side by side, with the paper's figures");
   opts->scenario.add_to(*cmd, "cobem2019-tuned");
   cmd->add_option("--out", opts->out, "output folder: DIR/<controller>/{log.csv,metrics.json}, figures")
       ->capture_default_str();
+  cmd->add_option("--controllers", opts->controllers,
+                  "comma-separated, of " + join_names(names_in(controller_table())) + " (default: all of them)")
+      ->delimiter(',');
   cmd->add_flag("--no-figures", opts->no_figures, "skip the figures");
   add_force_flag(*cmd, opts->force);
   cmd->callback([opts, &action] { action = [opts] { return compare(*opts); }; });

@@ -28,5 +28,6 @@ void add_rig_sim_command(CLI::App& app, Action& action);
 void add_excite_command(CLI::App& app, Action& action);
 void add_identify_command(CLI::App& app, Action& action);
 void add_schema_command(CLI::App& app, Action& action);
+void add_plot_command(CLI::App& app, Action& action);
 
 }  // namespace ehagp::cli

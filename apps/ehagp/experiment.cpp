@@ -1,16 +1,17 @@
 #include "experiment.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
-#include <optional>
 #include <sstream>
 #include <string_view>
 
 #include "ehagp/common/text.hpp"
 #include "ehagp/io/errors.hpp"
 #include "ehagp/io/run_output.hpp"
-#include "child_process.hpp"
+#include "ehagp/common/field_error.hpp"
+#include "ehagp/common/name_table.hpp"
 #include "ehagp/common/markdown_cell.hpp"
 #include "ehagp/scenario/run_scenario.hpp"
 
@@ -33,8 +34,20 @@ Metrics run_to_dir(const Scenario& scenario, const std::string& dir, const std::
 }
 
 CompareResult compare_to_dir(const Scenario& scenario, const std::string& dir, const std::atomic<bool>& stop,
-                             bool figures, std::ostream& log, const std::vector<std::string>& overrides) {
+                             bool figures, std::ostream& log, const std::vector<std::string>& overrides,
+                             const std::vector<std::string>& controllers) {
   scenario.validate();
+  for (auto it = controllers.begin(); it != controllers.end(); ++it) {
+    try {
+      parse_named(controller_table(), "--controllers", *it);
+    } catch (const FieldError& e) {
+      throw ConfigError(e.what());
+    }
+    if (std::find(controllers.begin(), it, *it) != it) {
+      throw ConfigError("--controllers: \"" + *it + "\" is named twice: name each controller once");
+    }
+  }
+  const std::vector<std::string>& chosen = controllers.empty() ? controller_names() : controllers;
   std::error_code ec;
   for (const std::string& name : controller_names()) {
     for (const char* file : {"log.csv", "metrics.json"}) fs::remove(fs::path(dir) / name / file, ec);
@@ -45,13 +58,13 @@ CompareResult compare_to_dir(const Scenario& scenario, const std::string& dir, c
   }
   remove_stale_partials(dir);
   CompareResult out;
-  for (const std::string& name : controller_names()) {
+  for (const std::string& name : chosen) {
     if (stop.load()) break;
     Scenario s = scenario;
     select_controller(s, name);
     out.runs.push_back(run_to_dir(s, (fs::path(dir) / name).string(), stop, overrides));
   }
-  if (figures && !stop.load()) out.figures = draw_figures(dir, stop, log);
+  if (figures && !stop.load()) out.figures = draw_figures({dir}, stop, log);
   return out;
 }
 
@@ -106,37 +119,22 @@ std::string metrics_table(const std::vector<Metrics>& runs) {
   return os.str();
 }
 
-FigureResult draw_figures(const std::string& dir, const std::atomic<bool>& stop, std::ostream& log) {
-  const fs::path script = tools_dir() / "plot_figures.py";
-  if (!fs::exists(script)) {
-    log << "figures: " << script.string() << " not found; set EHAGP_TOOLS_DIR to the repository's tools/\n";
-    return FigureResult::kSkipped;
+std::string metrics_table_legend() {
+  std::string out;
+  for (const char* name : kTableMetrics) {
+    const FieldSpec& f = metric_spec(name);
+    const std::string si = std::string(f.unit) == "1" ? "a fraction" : f.unit;
+    out += std::string("- **") + shown_head(f) + "**: " + f.doc + "; `" + f.name + "` in metrics.json, " + si + "\n";
   }
-  const std::optional<std::string> python = find_python();
-  if (!python) {
-    log << "figures: skipped: no python3 (looked for /usr/bin/python3, then PATH); install it with `apt-get install "
-           "python3-matplotlib` (or run `make deps`)\n";
-    return FigureResult::kSkipped;
+  return out;
+}
+
+FigureResult draw_figures(const std::vector<std::string>& dirs, const std::atomic<bool>& stop, std::ostream& log) {
+  const FigureResult r = run_figure_script("plot_figures.py", dirs, stop, log, "figures");
+  if (r == FigureResult::kDrawn) {
+    for (const std::string& dir : dirs) log << "figures: written to " << dir << "\n";
   }
-  const ChildResult probe = run_child({*python, "-c", "import matplotlib"}, stop, true);
-  if (probe.interrupted) return FigureResult::kInterrupted;
-  if (probe.exit_code != 0) {
-    log << "figures: skipped: " << *python
-        << " has no matplotlib; install it with `apt-get install python3-matplotlib` (or run `make deps`)\n";
-    return FigureResult::kSkipped;
-  }
-  const ChildResult r = run_child({*python, script.string(), dir}, stop);
-  if (r.interrupted) {
-    log << "figures: interrupted; the figures of " << dir << " are incomplete\n";
-    return FigureResult::kInterrupted;
-  }
-  if (!r.started || r.exit_code != 0) {
-    log << "figures: " << *python << " " << script.string() << " " << dir << " failed"
-        << (r.started ? " with exit code " + std::to_string(r.exit_code) : ": " + r.error) << "\n";
-    return FigureResult::kFailed;
-  }
-  log << "figures: written to " << dir << "\n";
-  return FigureResult::kDrawn;
+  return r;
 }
 
 }  // namespace ehagp::cli

@@ -9,6 +9,7 @@
 
 #include "ehagp/scenario/metrics.hpp"
 #include "ehagp/scenario/scenario.hpp"
+#include "figure_script.hpp"
 
 namespace ehagp::cli {
 
@@ -17,28 +18,31 @@ namespace ehagp::cli {
 Metrics run_to_dir(const Scenario& scenario, const std::string& dir, const std::atomic<bool>& stop,
                    const std::vector<std::string>& overrides = {});
 
-enum class FigureResult { kNotAsked, kDrawn, kSkipped, kFailed, kInterrupted };
-
 struct CompareResult {
   std::vector<Metrics> runs;
   FigureResult figures = FigureResult::kNotAsked;
 };
 
-// Runs every controller (smc, smc-gp, smc-oracle) on the scenario into DIR/<controller>/,
+// Runs the controllers (smc, smc-gp, smc-oracle, or only those named in
+// controllers when it is not empty) on the scenario into DIR/<controller>/,
 // then draws the figures into DIR when asked and possible. First removes what
-// an earlier compare left in DIR (the controllers' log.csv and metrics.json,
+// an earlier compare left in DIR (every controller's log.csv and metrics.json,
 // the figures, stale *.partial files), so a failed or interrupted compare never
-// leaves a mix of new and old results.
+// leaves a mix of new and old results. Throws ConfigError for a name in
+// controllers that is not a controller.
 CompareResult compare_to_dir(const Scenario& scenario, const std::string& dir, const std::atomic<bool>& stop,
-                             bool figures, std::ostream& log, const std::vector<std::string>& overrides = {});
+                             bool figures, std::ostream& log, const std::vector<std::string>& overrides = {},
+                             const std::vector<std::string>& controllers = {});
 
 // A Markdown table of the main metrics, one row per run.
 std::string metrics_table(const std::vector<Metrics>& runs);
+// What each column of metrics_table means, with its unit (from the metrics schema): a Markdown list.
+std::string metrics_table_legend();
 
-// Runs tools/plot_figures.py with the Debian python3 + matplotlib on a compare
-// folder (child_process.hpp: no shell; a signal is forwarded and ends it).
-// Says on log how to get matplotlib when it is missing (kSkipped).
-FigureResult draw_figures(const std::string& dir, const std::atomic<bool>& stop, std::ostream& log);
+// Runs tools/plot_figures.py once on every compare folder of dirs (one Python
+// process for all of them; figure_script.hpp). Says on log how to get
+// matplotlib when it is missing (kSkipped).
+FigureResult draw_figures(const std::vector<std::string>& dirs, const std::atomic<bool>& stop, std::ostream& log);
 
 // The figures tools/plot_figures.py draws (each as .png and .pdf).
 const std::vector<std::string>& figure_stems();

@@ -6,9 +6,12 @@
 #include <cstdio>
 #include <cstring>
 #include <iostream>
+#include <string_view>
+#include <vector>
 
 #include "command.hpp"
 #include "ehagp/common/build_info.hpp"
+#include "ehagp/common/name_table.hpp"
 #include "ehagp/io/config_file.hpp"
 
 namespace {
@@ -55,6 +58,7 @@ int run_command_line(int argc, char** argv) {
   add_params_command(app, action);
   add_config_command(app, action);
   add_schema_command(app, action);
+  add_plot_command(app, action);
 
   // CLI11 reports an unknown command only as "a subcommand is required": name it.
   const auto all = [](const CLI::App*) { return true; };
@@ -65,9 +69,13 @@ int run_command_line(int argc, char** argv) {
     return false;
   };
   if (argc > 1 && argv[1][0] != '-' && !known(argv[1])) {
-    std::string names;
-    for (const CLI::App* sub : app.get_subcommands(all)) names += (names.empty() ? "" : ", ") + sub->get_name();
-    std::cerr << "ehagp: unknown command \"" << argv[1] << "\": allowed are " << names << "\n\n" << app.help();
+    std::vector<std::string_view> names;
+    for (const CLI::App* sub : app.get_subcommands(all)) names.push_back(sub->get_name());
+    std::cerr << "ehagp: unknown command \"" << argv[1] << "\": allowed are " << ehagp::join_names(names);
+    if (const std::string_view near = ehagp::closest_name(argv[1], names); !near.empty()) {
+      std::cerr << " (did you mean \"" << near << "\"?)";
+    }
+    std::cerr << "\n\n" << app.help();
     return kExitUsage;
   }
   try {

@@ -8,7 +8,7 @@ void ScenarioOptions::add_to(CLI::App& cmd, const std::string& default_scenario)
   scenario = default_scenario;
   std::string names;
   for (const auto& n : builtin_scenario_names()) names += (names.empty() ? "" : ", ") + n;
-  auto* s = cmd.add_option("--scenario", scenario, "built-in scenario: " + names);
+  auto* s = cmd.add_option("--scenario", scenario, "built-in scenario: " + names)->capture_default_str();
   auto* c = cmd.add_option("--config", config, "scenario file (TOML), applied over the paper's defaults");
   s->excludes(c);
   c->excludes(s);

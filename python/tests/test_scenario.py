@@ -84,7 +84,10 @@ def test_params_equal_cli(cli):
     import json
     for name in ("cobem2019", "cobem2019-mismatch"):
         p = cli("params", "--json", "--scenario", name)
-        assert ehagp.params(name) == json.loads(p.stdout)
+        printed = json.loads(p.stdout)
+        units = printed.pop("units")
+        assert ehagp.params(name) == printed
+        assert set(units) == set(printed) and units["omega_h_hz"] == "Hz"
 
 
 def test_help_is_useful():

@@ -50,16 +50,13 @@ class TomlLoader {
         fail(node, sec, "is " + toml_type_name(node) + " at the top level: every key belongs in a [section]");
       }
       if (sections_.count(sec) == 0) {
-        std::string list;
-        for (const auto& s : sections_) list += (list.empty() ? "" : ", ") + s;
-        fail(node, "[" + sec + "]", "is not a known section: allowed are " + list);
+        fail(node, "[" + sec + "]", "is not a known section: allowed are " + allowed_with_suggestion(sec, sections_));
       }
       for (const auto& [kk, child] : *node.as_table()) {
         const std::string name = sec + "." + std::string(kk.str());
         if (consumed_.count(name) != 0) continue;
-        std::string list;
-        for (const auto& a : allowed_.at(sec)) list += (list.empty() ? "" : ", ") + a;
-        fail(child, name, "is not a known key: allowed keys in [" + sec + "] are " + list);
+        fail(child, name,
+             "is not a known key: allowed keys in [" + sec + "] are " + allowed_with_suggestion(kk.str(), allowed_.at(sec)));
       }
     }
   }
@@ -76,6 +73,17 @@ class TomlLoader {
   std::string at_line(long line) const {
     if (source_.empty()) return "";
     return with_lines_ && line > 0 ? source_ + ":" + std::to_string(line) + ": " : source_ + ": ";
+  }
+
+  // "a, b, c", then (did you mean "b"?) when text is a near miss of one of them (common/name_table).
+  template <class Names>
+  static std::string allowed_with_suggestion(std::string_view text, const Names& allowed) {
+    const std::vector<std::string_view> names(allowed.begin(), allowed.end());
+    std::string out = join_names(names);
+    if (const std::string_view near = closest_name(text, names); !near.empty()) {
+      out += " (did you mean \"" + std::string(near) + "\"?)";
+    }
+    return out;
   }
 
   [[noreturn]] void fail(const toml::node& node, const std::string& name, const std::string& what) const {

@@ -24,3 +24,11 @@ target_link_libraries(rate_scenarios_test PRIVATE ehagp)
 # Issue 16: FIFOs, symlinks, signals, the sweep lock, merges of foreign shards (the CLI without a shell).
 ehagp_add_test(reliability_test reliability_test.cpp)
 add_dependencies(reliability_test ehagp_cli)
+
+# Issue 17: "did you mean" for typos, defaults in --help, make clean keeps out/.
+ehagp_add_test(cli_manners_test cli_manners_test.cpp)
+add_dependencies(cli_manners_test ehagp_cli)
+
+# Issue 17: ehagp plot (PNG size, folders of run and compare) and compare --controllers.
+ehagp_add_test(plot_test plot_test.cpp)
+add_dependencies(plot_test ehagp_cli)

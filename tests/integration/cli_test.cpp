@@ -115,7 +115,12 @@ TEST_F(CliTest, ParamsJsonMatchesThePaper) {
   ASSERT_FALSE(text.empty());
   EXPECT_EQ(text.front(), '{');
   EXPECT_EQ(text.back(), '}');
-  const auto pairs = parse_flat_json(text);
+  // The numbers, then "units": {name: unit} (issue 17); the numbers are the pairs before it.
+  const std::size_t units_at = text.find("\"units\"");
+  ASSERT_NE(units_at, std::string::npos) << text;
+  const auto pairs = parse_flat_json(text.substr(0, units_at));
+  EXPECT_NE(text.find("\"b_at_rest_left\":\"m/(s^3 V)\"", units_at), std::string::npos) << text;
+  EXPECT_NE(text.find("\"a0\":\"1/s^3\"", units_at), std::string::npos) << text;
   std::vector<std::string> keys;
   std::map<std::string, double> v;
   for (const auto& [k, val] : pairs) {
@@ -162,7 +167,9 @@ TEST_F(CliTest, ParamsFollowsOverrides) {
   const CliResult r = run("params --json --set plant.load_mass_kg=100");
   ASSERT_EQ(r.code, 0) << r.err;
   std::map<std::string, double> v;
-  for (const auto& [k, val] : parse_flat_json(r.out)) v[k] = std::strtod(val.c_str(), nullptr);
+  for (const auto& [k, val] : parse_flat_json(r.out.substr(0, r.out.find("\"units\"")))) {
+    v[k] = std::strtod(val.c_str(), nullptr);
+  }
   const double a2 = 100.0 / 100.0 + 4 * 700e6 * 2e-12 / 4.4e-4;
   EXPECT_NEAR(v["a2"], a2, 1e-12 * a2);
 }
@@ -486,8 +493,9 @@ TEST_F(CliTest, ExciteSimulateIdentifySimulate) {
   EXPECT_NE(id.out.find("validation NRMSE"), std::string::npos) << id.out;
   EXPECT_EQ(run("simulate --config plant.toml --input u.csv --out x2.csv --hold-gain 60").code, 0);
   const auto b_left = [](const std::string& json) {
-    const std::size_t at = json.find("\"b_at_rest_left\": ");
-    return at == std::string::npos ? 0.0 : std::stod(json.substr(at + 18));
+    const std::string key = "\"b_at_rest_left\":";  // compact JSON: no space after the colon
+    const std::size_t at = json.find(key);
+    return at == std::string::npos ? std::nan("") : std::stod(json.substr(at + key.size()));
   };
   const CliResult truth = run("params --json");
   const CliResult identified = run("params --json --config plant.toml");

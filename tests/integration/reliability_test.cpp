@@ -17,32 +17,14 @@
 #include <thread>
 #include <vector>
 
-#include "cli_process.hpp"
+#include "cli_folder_test.hpp"
 
 namespace ehagp::test {
 namespace {
 
 const std::string kVoltage = "t,u\n0,0\n0.1,1\n";
 
-class Reliability : public ::testing::Test {
- protected:
-  void SetUp() override {
-    root_ = scratch("reliability");
-    work_ = root_ / "work";
-    fs::create_directory(work_);
-  }
-  void TearDown() override {
-    std::error_code ec;
-    fs::remove_all(root_, ec);
-  }
-  CliResult cli(std::vector<std::string> args) { return run_cli({std::move(args), work_, {}, RLIM_INFINITY, 0}); }
-  static bool python_with_matplotlib() {
-    return std::system("/usr/bin/python3 -c 'import matplotlib' > /dev/null 2>&1") == 0;
-  }
-
-  fs::path root_;
-  fs::path work_;
-};
+using Reliability = CliFolderTest;
 
 // Item 1: --out reaches the figure script as one argument, never through a shell.
 TEST_F(Reliability, OutWithQuotesIsNeverRunByAShell) {

@@ -69,7 +69,7 @@ void visit_metrics(M& m, Visitor&& v) {
               .shown_unit = "V"},
     m.total_variation_u_V);
   v(FieldSpec{.name = "rms_disturbance_error", .unit = "m/s^3", .doc = "RMS of d_hat - d_true",
-              .label = "RMS d_hat - d"},
+              .label = "RMS d_hat - d", .shown_unit = "m/s^3"},
     m.rms_disturbance_error);
   v(FieldSpec{.name = "two_sigma_coverage", .unit = "1", .doc = "share of ticks with |d_true - d_hat| <= 2 sigma_d",
               .label = "2 sigma coverage"},

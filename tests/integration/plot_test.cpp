@@ -1,0 +1,104 @@
+// Issue 17 item 2: `ehagp plot` on real run and compare folders writes a
+// non-empty PNG of the size its help documents (WIDTH x (0.7 + 1.6 rows) in at
+// 150 dpi; tools/plot_runs.py), refuses what it cannot draw with exit 2, and
+// `compare --controllers` runs exactly the controllers named. Each test runs
+// the built CLI (without a shell) in a fresh temporary folder.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdint>
+#include <cstdlib>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "cli_folder_test.hpp"
+
+namespace ehagp::test {
+namespace {
+
+// Width and height of a PNG from its IHDR chunk (bytes 16..23, big-endian); {0, 0} when it is not a PNG.
+std::pair<std::uint32_t, std::uint32_t> png_size(const std::string& bytes) {
+  if (bytes.size() < 24 || bytes.compare(1, 3, "PNG") != 0 || bytes.compare(12, 4, "IHDR") != 0) return {0, 0};
+  const auto be32 = [&](std::size_t at) {
+    std::uint32_t v = 0;
+    for (std::size_t i = 0; i < 4; ++i) v = (v << 8) | static_cast<unsigned char>(bytes[at + i]);
+    return v;
+  };
+  return {be32(16), be32(20)};
+}
+
+// Pixels of a figure of inches at 150 dpi (matplotlib truncates).
+std::uint32_t pixels(double inches) { return static_cast<std::uint32_t>(inches * 150.0 + 1e-9); }
+
+using PlotCommand = CliFolderTest;
+
+TEST_F(PlotCommand, ARunFolderGivesThePapersFourPanelsAtTheDocumentedSize) {
+  if (!python_with_matplotlib()) GTEST_SKIP() << "no /usr/bin/python3 with matplotlib";
+  ASSERT_EQ(cli({"run", "--set", "simulation.duration_s=2", "--out", "r"}).code, 0);
+  const CliResult r = cli({"plot", "r", "--out", "fig.png"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  const std::string png = slurp(work_ / "fig.png");
+  EXPECT_GT(png.size(), 10000U);
+  const auto [w, h] = png_size(png);
+  EXPECT_EQ(w, pixels(7.0));
+  EXPECT_EQ(h, pixels(0.7 + 1.6 * 4));  // x, u, e, d_hat
+  EXPECT_FALSE(fs::exists(work_ / "fig.png.partial"));
+}
+
+TEST_F(PlotCommand, AMixOfCompareAndRunFoldersStacked) {
+  if (!python_with_matplotlib()) GTEST_SKIP() << "no /usr/bin/python3 with matplotlib";
+  ASSERT_EQ(cli({"compare", "--set", "simulation.duration_s=1", "--controllers", "smc,smc-gp", "--no-figures", "--out",
+                 "c"}).code, 0);
+  ASSERT_EQ(cli({"run", "--set", "simulation.duration_s=1", "--set", "gp.window=30", "--out", "w30"}).code, 0);
+  const CliResult r =
+      cli({"plot", "c", "w30", "--labels", "SMC,window 10,window 30", "--columns", "e,u", "--stacked", "--out", "s.png"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto [w, h] = png_size(slurp(work_ / "s.png"));
+  EXPECT_EQ(w, pixels(3.2 * 3));  // three runs side by side
+  EXPECT_EQ(h, pixels(0.7 + 1.6 * 2));
+  const CliResult pdf = cli({"plot", "c", "w30", "--out", "o.pdf"});
+  ASSERT_EQ(pdf.code, 0) << pdf.err;
+  EXPECT_EQ(slurp(work_ / "o.pdf").substr(0, 5), "%PDF-");
+}
+
+TEST_F(PlotCommand, WhatCannotBeDrawnExitsTwo) {
+  if (!python_with_matplotlib()) GTEST_SKIP() << "no /usr/bin/python3 with matplotlib";
+  ASSERT_EQ(cli({"run", "--set", "simulation.duration_s=0.5", "--out", "r"}).code, 0);
+  fs::create_directory(work_ / "empty");
+  CliResult r = cli({"plot", "empty"});
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("no log.csv"), std::string::npos) << r.err;
+  r = cli({"plot", "r", "--columns", "x,nonsense"});
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("no column nonsense"), std::string::npos) << r.err;
+  r = cli({"plot", "r", "--labels", "a,b"});
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("2 labels for 1 runs"), std::string::npos) << r.err;
+  r = cli({"plot", "r", "--out", "fig.svg"});
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find(".png or .pdf"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(work_ / "plot.png"));
+}
+
+TEST_F(PlotCommand, CompareControllersRunsExactlyThose) {
+  ASSERT_EQ(cli({"compare", "--set", "simulation.duration_s=0.5", "--no-figures", "--out", "c"}).code, 0);
+  ASSERT_TRUE(fs::exists(work_ / "c" / "smc-oracle" / "log.csv"));
+  const CliResult r =
+      cli({"compare", "--set", "simulation.duration_s=0.5", "--controllers", "smc,smc-gp", "--no-figures", "--out", "c"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_TRUE(fs::exists(work_ / "c" / "smc" / "log.csv"));
+  EXPECT_TRUE(fs::exists(work_ / "c" / "smc-gp" / "log.csv"));
+  EXPECT_FALSE(fs::exists(work_ / "c" / "smc-oracle" / "log.csv"));  // the earlier compare's is removed, not kept
+  EXPECT_NE(r.out.find("| smc-gp |"), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find("smc-oracle"), std::string::npos) << r.out;
+  const CliResult bad = cli({"compare", "--controllers", "smc,smc-orcale", "--out", "d"});
+  EXPECT_EQ(bad.code, 2);
+  EXPECT_NE(bad.err.find("(did you mean \"smc-oracle\"?)"), std::string::npos) << bad.err;
+  EXPECT_FALSE(fs::exists(work_ / "d"));
+  EXPECT_EQ(cli({"compare", "--controllers", "smc,smc", "--out", "d"}).code, 2);
+}
+
+}  // namespace
+}  // namespace ehagp::test
