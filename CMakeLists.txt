@@ -95,6 +95,17 @@ if(EHAGP_BUILD_BENCHMARKS)
     add_executable(${name} ${src})
     target_link_libraries(${name} PRIVATE ehagp benchmark::benchmark benchmark::benchmark_main)
   endforeach()
+  # bench_gp_v4: bench_gp with its naive baseline (Eigen, inlined into the program) compiled for
+  # x86-64-v4 (AVX-512), the instruction set the window's loops use on such a CPU, so that the
+  # ratio compares algorithms, not instruction sets (issue 17). It refuses to run on other CPUs.
+  include(CheckCXXCompilerFlag)
+  check_cxx_compiler_flag(-march=x86-64-v4 EHAGP_HAVE_MARCH_X86_64_V4)
+  if(EHAGP_HAVE_MARCH_X86_64_V4)
+    add_executable(bench_gp_v4 ${PROJECT_SOURCE_DIR}/bench/bench_gp.cpp)
+    target_compile_options(bench_gp_v4 PRIVATE -march=x86-64-v4)
+    target_compile_definitions(bench_gp_v4 PRIVATE EHAGP_BENCH_ISA="x86-64-v4")
+    target_link_libraries(bench_gp_v4 PRIVATE ehagp benchmark::benchmark benchmark::benchmark_main)
+  endif()
 endif()
 
 if(EHAGP_BUILD_FUZZERS)

@@ -1,11 +1,13 @@
 // Controller tick latency (median and 99.9th percentile over a 90 s run's
-// ticks) and the wall time of whole closed-loop runs of cobem2019-tuned.
+// ticks; SMC+GP with GP windows N = 10, 20, 50, 100) and the wall time of whole
+// closed-loop runs of cobem2019-tuned (its window, N = 10).
 // Run: build/release/bin/bench_controller --benchmark_repetitions=3
 
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
 #include <chrono>
+#include <cstddef>
 #include <vector>
 
 #include "ehagp/scenario/run_scenario.hpp"
@@ -17,16 +19,18 @@ namespace {
 
 using ehagp::Scenario;
 
-Scenario tuned(const char* controller) {
+// cobem2019-tuned with the given controller and, if window > 0, that GP window N.
+Scenario tuned(const char* controller, std::size_t window = 0) {
   Scenario s = ehagp::builtin_scenario("cobem2019-tuned");
   ehagp::select_controller(s, controller);
+  if (window > 0) s.controller.gp.window = window;
   return s;
 }
 
-// Replays the measured positions of a recorded closed-loop run through a fresh
-// controller, timing every tick on its own.
-void BM_ControllerTick(benchmark::State& state, const char* controller) {
-  const Scenario s = tuned(controller);
+// Replays the measured positions of a recorded closed-loop run (of the same
+// configuration) through a fresh controller, timing every tick on its own.
+void BM_ControllerTick(benchmark::State& state, const char* controller, std::size_t window) {
+  const Scenario s = tuned(controller, window);
   const ehagp::RunRecord record = ehagp::run_scenario(s).record;
   const ehagp::EhaPlant plant(s.plant);
   std::vector<double> ns;
@@ -53,8 +57,11 @@ void BM_ControllerTick(benchmark::State& state, const char* controller) {
   state.counters["p999_ns"] = ns[std::min(ns.size() - 1, ns.size() * 999 / 1000)];
   state.counters["ticks"] = static_cast<double>(ns.size());
 }
-BENCHMARK_CAPTURE(BM_ControllerTick, smc, "smc")->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_ControllerTick, smc_gp, "smc-gp")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_ControllerTick, smc, "smc", 0)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_ControllerTick, smc_gp_N10, "smc-gp", 10)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_ControllerTick, smc_gp_N20, "smc-gp", 20)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_ControllerTick, smc_gp_N50, "smc-gp", 50)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_ControllerTick, smc_gp_N100, "smc-gp", 100)->Unit(benchmark::kMillisecond);
 
 // One full 90 s closed-loop run (9001 ticks, 45 000 RK4 steps) with metrics.
 void BM_ClosedLoopRun(benchmark::State& state, const char* controller) {

@@ -4,7 +4,12 @@
 // rebuilds K_N + sigma_eps^2 I and refactorizes it with Eigen's LLT.
 // Each tick is timed on its own; the counters median_us and p99_us are the
 // median and 99th percentile of the tick times of the final run.
+// bench_gp_v4 is this program compiled for x86-64-v4 (AVX-512): the naive tick
+// then uses the instruction set that the window's loops use on such a CPU
+// (they are compiled for several and pick one at load time); the label of
+// BM_NaiveTick names the instruction set it was compiled for.
 //   build/<dir>/bin/bench_gp [--benchmark_filter=OnlineGp]
+//   build/<dir>/bin/bench_gp_v4 --benchmark_filter=Naive
 
 #include <benchmark/benchmark.h>
 
@@ -12,6 +17,8 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <vector>
 
 #include "ehagp/gp/online_gp.hpp"
@@ -19,6 +26,20 @@
 namespace {
 
 using Clock = std::chrono::steady_clock;
+
+#ifdef EHAGP_BENCH_ISA
+constexpr const char* kNaiveIsa = EHAGP_BENCH_ISA;
+// Before any benchmark (and compiled for the baseline, so that it can run anywhere):
+// stop with a message instead of an illegal instruction on a CPU without that level.
+[[gnu::target("arch=x86-64")]] bool cpu_has_bench_isa() {
+  if (__builtin_cpu_supports(EHAGP_BENCH_ISA)) return true;
+  std::fprintf(stderr, "bench_gp_v4: this CPU does not support %s; run bench_gp instead\n", EHAGP_BENCH_ISA);
+  std::exit(2);
+}
+const bool kIsaChecked = cpu_has_bench_isa();
+#else
+constexpr const char* kNaiveIsa = "x86-64 (baseline)";
+#endif
 
 // Inputs like the sliding variable s of the paper, and a smooth disturbance.
 double input_at(long t) { return 20.0 * std::sin(0.02 * t) + 5.0 * std::sin(0.13 * t); }
@@ -99,6 +120,7 @@ void BM_NaiveTick(benchmark::State& state) {
   }
   benchmark::DoNotOptimize(sink);
   report(state, tick_us);
+  state.SetLabel(kNaiveIsa);
 }
 
 BENCHMARK(BM_OnlineGpTick)->Arg(10)->Arg(20)->Arg(50)->Arg(100)->Arg(200)

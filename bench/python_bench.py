@@ -78,7 +78,7 @@ def bench_step():
             pass
     per_call = median_time(loop, 15) / 9000
     base = median_time(empty, 15) / 9000
-    cpp = cpp_benchmark("bench_controller", "ControllerTick/smc_gp$")
+    cpp = cpp_benchmark("bench_controller", "ControllerTick/smc_gp_N10$")
     cpp_ns = cpp["median_ns"]
     print(f"SmcController.step from Python, 9000 calls: {1e9 * per_call:.0f} ns per call "
           f"(empty loop {1e9 * base:.0f} ns; C++ step median {cpp_ns:.0f} ns; "

@@ -62,7 +62,7 @@ class EhaPlant {
 
  private:
   // The bracket of eq. (3) divided by rho, (Ps - sgn(xv) PL) / rho, as
-  //   supply - sgn(xv) (mass x'' + damping x' + stiffness x),
+  //   supply - sgn(xv) (stiffness x + damping x' + mass x''),
   // with PL = (M x'' + B x' + K x) / Ap: supply = Ps / rho, mass = M / (Ap rho), ...
   struct FlowRootCoefficients {
     double supply = 0.0;     // Ps / rho, m^2/s^2
@@ -75,7 +75,9 @@ class EhaPlant {
   double flow_root(const State& x, double xv, bool* clamped) const {
     const double sign = (xv > 0.0) ? 1.0 : ((xv < 0.0) ? -1.0 : 0.0);
     const FlowRootCoefficients& c = root_;
-    const double drop = c.supply - sign * (c.mass * x[2] + c.damping * x[1] + c.stiffness * x[0]);  // eq. (3)
+    // Off the critical path of an integrator's stage: the sign (its products are exact, it is +-1)
+    // and x, x' (x'' is the component that the previous stage has just changed) come first.
+    const double drop = c.supply - ((sign * c.stiffness) * x[0] + (sign * c.damping) * x[1] + (sign * c.mass) * x[2]);
     *clamped = !(drop >= 0.0);  // also catches a NaN drop
     return *clamped ? 0.0 : std::sqrt(drop);
   }
