@@ -69,8 +69,10 @@ def draw_panel(ax, runs, column, colors):
     if column == "x":
         ref = max(runs, key=lambda r: len(r["log"]["t"]))["log"]
         ax.plot(ref["t"], scale * ref["xd"], color="k", lw=0.9, ls=(0, (4, 2)), zorder=5, label=COMPANION["x"][1])
-    elif column in COMPANION:
-        ax.plot([], [], color="0.5", lw=0.6, alpha=0.6, label=f"{COMPANION[column][1]} (faint)")
+    elif column in COMPANION:  # the faint companion lines get their own legend in this panel
+        faint, = ax.plot([], [], color="0.5", lw=0.6, alpha=0.6)
+        ax.add_artist(ax.legend([faint], [f"{COMPANION[column][1]}: faint, in the run's color"], loc="upper right",
+                                fontsize=6))
     calm = [r for r in runs if not diverged(r)]
     set_ylim(ax, [scale * r["log"][column] for r in calm] or
              [scale * r["log"][column][readable(r)] for r in runs])

@@ -65,10 +65,11 @@ void visit_metrics(M& m, Visitor&& v) {
     m.rms_u_V);
   v(FieldSpec{.name = "max_abs_u_V", .unit = "V", .doc = "max |u|", .label = "max abs u", .shown_unit = "V"},
     m.max_abs_u_V);
-  v(FieldSpec{.name = "total_variation_u_V", .unit = "V", .doc = "sum of |u_k - u_(k-1)|", .label = "TV u",
-              .shown_unit = "V"},
+  v(FieldSpec{.name = "total_variation_u_V", .unit = "V",
+              .doc = "total variation of u: the sum over the ticks of |u_k - u_(k-1)|", .label = "TV u", .shown_unit = "V"},
     m.total_variation_u_V);
-  v(FieldSpec{.name = "rms_disturbance_error", .unit = "m/s^3", .doc = "RMS of d_hat - d_true",
+  v(FieldSpec{.name = "rms_disturbance_error", .unit = "m/s^3",
+              .doc = "RMS over the ticks of d_hat - d_true: the compensator's estimate minus the true lumped disturbance",
               .label = "RMS d_hat - d", .shown_unit = "m/s^3"},
     m.rms_disturbance_error);
   v(FieldSpec{.name = "two_sigma_coverage", .unit = "1", .doc = "share of ticks with |d_true - d_hat| <= 2 sigma_d",
