@@ -9,7 +9,7 @@
 #   sim         integrate sim                   SUNDIALS (cvode, nvecserial)
 #   scenario    scenario
 #   io          io                              tomlplusplus
-#   sweep       sweep
+#   sweep       sweep, tune (ehagp tune's search)
 #   ident       ident (identification)          Ceres
 #   ehagp       ehagp (everything), cli (the ehagp program)
 
@@ -27,6 +27,8 @@ function(ehagp_component_of piece out)
     set(${out} control PARENT_SCOPE)
   elseif(piece STREQUAL "integrate")
     set(${out} sim PARENT_SCOPE)
+  elseif(piece STREQUAL "tune")
+    set(${out} sweep PARENT_SCOPE)
   else()
     message(FATAL_ERROR "ehagp_component_of: piece '${piece}' is in no package component (cmake/ehagp_package.cmake)")
   endif()

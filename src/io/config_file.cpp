@@ -244,7 +244,6 @@ class TomlDumper {
   }
   std::string str() const { return out_.str(); }
 
- private:
   static std::string format(double v) { return toml_float(v); }
   static std::string format(bool v) { return v ? "true" : "false"; }
   template <class I>
@@ -264,6 +263,7 @@ class TomlDumper {
     return s + "]";
   }
 
+ private:
   std::ostringstream out_;
   std::string section_;
 };
@@ -345,6 +345,54 @@ std::string dump_scenario_toml(const Scenario& scenario) {
   TomlDumper dumper;
   visit_scenario_fields(copy, dumper);
   return dumper.str();
+}
+
+namespace {
+
+// Every field as (section, key, TOML value, doc), in the order of scenario_fields.hpp.
+struct FieldText {
+  std::string section;
+  std::string key;
+  std::string value;
+  std::string doc;
+};
+
+std::vector<FieldText> field_texts(const Scenario& scenario) {
+  Scenario copy = scenario;
+  std::vector<FieldText> out;
+  visit_scenario_fields(copy, [&out](const char* section, const char* key, auto& member, const char* doc) {
+    out.push_back({section, key, TomlDumper::format(member), doc});
+  });
+  return out;
+}
+
+}  // namespace
+
+std::vector<std::string> changed_fields(const Scenario& from, const Scenario& to) {
+  const std::vector<FieldText> a = field_texts(from);
+  const std::vector<FieldText> b = field_texts(to);
+  std::vector<std::string> out;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    if (a[i].value != b[i].value) out.push_back(b[i].section + "." + b[i].key + "=" + b[i].value);
+  }
+  return out;
+}
+
+std::string dump_changed_toml(const std::string& base_name, const Scenario& base, const Scenario& scenario) {
+  const std::vector<FieldText> a = field_texts(base);
+  const std::vector<FieldText> b = field_texts(scenario);
+  std::ostringstream out;
+  out << "[scenario]\nbase = " << quote(base_name) << "\n";
+  std::string section = "scenario";
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    if (a[i].value == b[i].value) continue;
+    if (b[i].section != section) {
+      out << "\n[" << b[i].section << "]\n";
+      section = b[i].section;
+    }
+    out << b[i].key << " = " << b[i].value << "  # " << b[i].doc << "\n";
+  }
+  return out.str();
 }
 
 }  // namespace ehagp

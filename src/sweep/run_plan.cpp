@@ -103,6 +103,8 @@ std::string plan_fingerprint(const SweepSpec& spec) {
   return hex16(fnv1a(text));
 }
 
+std::string text_fingerprint(const std::string& text) { return hex16(fnv1a(text)); }
+
 Scenario scenario_for(const SweepSpec& spec, const PlannedRun& run) {
   Scenario s = spec.base;
   // No source: the message is the run's failure reason as it stands.

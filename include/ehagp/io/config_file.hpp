@@ -33,4 +33,13 @@ void apply_override(Scenario& scenario, const std::string& assignment, const std
 // The full scenario as TOML, one commented line per field; loads back to the same values.
 std::string dump_scenario_toml(const Scenario& scenario);
 
+// The fields whose TOML value differs between `from` and `to`, as "section.key=value"
+// assignments for apply_overrides (in the order of scenario_fields.hpp).
+std::vector<std::string> changed_fields(const Scenario& from, const Scenario& to);
+
+// A scenario file holding `[scenario] base = "base_name"` and only the fields of
+// `scenario` that differ from `base` (the built-in scenario of that name), one
+// commented line each: load_scenario_file gives `scenario` back.
+std::string dump_changed_toml(const std::string& base_name, const Scenario& base, const Scenario& scenario);
+
 }  // namespace ehagp

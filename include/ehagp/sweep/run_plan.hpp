@@ -41,6 +41,9 @@ std::vector<PlannedRun> plan_runs(const SweepSpec& spec, const Shard& shard = {}
 // scenario as dumped and of every run id in order. Shards of one plan share it.
 std::string plan_fingerprint(const SweepSpec& spec);
 
+// 16 hex digits hashing any text the same way (FNV-1a 64), e.g. to name a folder by its contents.
+std::string text_fingerprint(const std::string& text);
+
 // The base with the run's settings applied and its controller selected;
 // ConfigError when a drawn or combined value is not valid.
 Scenario scenario_for(const SweepSpec& spec, const PlannedRun& run);

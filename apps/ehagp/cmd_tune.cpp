@@ -1,0 +1,196 @@
+// `ehagp tune --plant plant.toml --rate HZ --out scenario.toml`: the controller
+// of a base scenario designed for an identified plant, a control rate and a
+// sensor (docs/tune.md): the rate-aware first guess, then a robust coordinate
+// search through the sweep engine. Writes scenario.toml (`base` + the changed
+// fields), OUT_report.md and the robustness figure.
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <sstream>
+
+#include "command.hpp"
+#include "ehagp/common/text.hpp"
+#include "ehagp/io/atomic_file.hpp"
+#include "ehagp/io/config_file.hpp"
+#include "ehagp/scenario/rate_design.hpp"
+#include "ehagp/tune/first_guess.hpp"
+#include "ehagp/tune/plain_gain.hpp"
+#include "ehagp/tune/plant_file.hpp"
+#include "ehagp/tune/search.hpp"
+#include "interrupt.hpp"
+#include "tune_report.hpp"
+
+namespace ehagp::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr std::size_t kMaxDraws = 10000;
+// Plain SMC's kappa: the best whose total variation of u is within this factor of the
+// tuned SMC+GP's (issue 13: "the total variation of u stays within 2x of plain SMC's").
+constexpr double kPlainTvGrowth = 2.0;
+
+struct TuneOptions {
+  std::string plant;
+  std::string base = "cobem2019";
+  std::vector<std::string> sets;
+  std::string out;
+  TuneTarget target;
+  std::size_t draws = 24;
+  std::size_t candidates = 40;
+  std::uint64_t seed = 1;
+  unsigned jobs = 0;
+  std::string command;
+};
+
+void check(const TuneOptions& o) {
+  const auto fail = [](const std::string& what) { throw std::invalid_argument(what); };
+  if (!(o.target.control_rate_hz > 0.0)) fail("--rate = " + shortest_double(o.target.control_rate_hz) +
+                                              " is not allowed: the control rate must be > 0 Hz");
+  if (o.draws < 1 || o.draws > kMaxDraws) {
+    fail("--draws = " + std::to_string(o.draws) + " is not allowed: it must be in [1, " + std::to_string(kMaxDraws) + "]");
+  }
+  if (o.candidates < 1) fail("--candidates = 0 is not allowed: at least 1 (the first guess)");
+  if (fs::path(o.out).extension() != ".toml") {
+    fail("--out " + o.out + " is not allowed: the scenario file must end in .toml (its report and figure go beside it)");
+  }
+}
+
+std::string first_design_text(const Scenario& s, const IdentifiedPlant& p, const TuneTarget& t) {
+  const RateDesign d = design_for_rate(s.controller, t.control_rate_hz, t.sensor);
+  std::ostringstream os;
+  os << "| quantity | rule | value |\n|---|---|---:|\n"
+     << "| plant, [nominal] | the identified [plant] of " << p.path << " | |\n"
+     << "| b_hat (m/(s^3 V)) | (b_left + b_right) / 2 of [identified] | " << significant(s.controller.smc.b_hat, 6) << " |\n"
+     << "| omega_h (rad/s) | sqrt(a1) of the identified plant | " << significant(d.omega_h_rad_s, 5) << " |\n"
+     << "| plant rate (Hz) | " << shortest_double(s.simulation.sim_rate_hz / t.control_rate_hz) << " x control rate | "
+     << shortest_double(s.simulation.sim_rate_hz) << " |\n"
+     << "| sensor std (m) | sqrt(q^2/12 + sigma^2) | " << significant(d.sensor_std_m, 3) << " |\n"
+     << "| omega_o (rad/s) | high-gain observer, omega_h / 6, lowered until noise adds <= 1 V/s of TV u | "
+     << significant(d.observer_bandwidth_rad_s, 5) << " |\n"
+     << "| omega_s (rad/s) | bandwidth boundary layer, 4 omega_h omega_o Tc | " << significant(d.sliding_bandwidth_rad_s, 5)
+     << " |\n"
+     << "| GP prior mean | held-input (the GP learns jerk - f_hat only) | |\n"
+     << "\nEverything else is the base scenario's (docs/rates.md explains each rule).\n";
+  return os.str();
+}
+
+int tune(const TuneOptions& o) {
+  check(o);
+  const auto start = std::chrono::steady_clock::now();
+  const std::atomic<bool>& stop = install_interrupt_handler();
+  const IdentifiedPlant plant = read_identified_plant(o.plant);
+  Scenario base;
+  try {
+    base = builtin_scenario(o.base);
+  } catch (const std::invalid_argument& e) {
+    throw ConfigError(std::string("--base: ") + e.what());
+  }
+  apply_overrides(base, o.sets);
+  Scenario first = first_guess(base, plant, o.target);
+  first.description = "ehagp tune of " + o.plant + " at " + shortest_double(o.target.control_rate_hz) +
+                      " Hz from " + o.base + " (docs/tune.md)";
+
+  TuneSearch search;
+  search.max_candidates = o.candidates;
+  search.set.base_name = o.base;
+  search.set.draws = o.draws;
+  search.set.seed = o.seed;
+  search.set.jobs = o.jobs;
+  search.set.work_dir = fs::path(o.out).replace_extension("").string() + "_runs";
+  std::cerr << "tune: " << o.candidates << " candidates at most, " << o.draws << " mismatch draws each, work in "
+            << search.set.work_dir << "\n";
+  auto last = std::chrono::steady_clock::now() - std::chrono::hours(1);
+  const auto progress = [&](const TuneProgress& p) {
+    const auto now = std::chrono::steady_clock::now();
+    if (now - last < std::chrono::seconds(1) && p.candidate < p.budget) return;
+    last = now;
+    const double elapsed = std::chrono::duration<double>(now - start).count();
+    std::cerr << "tune: candidate " << p.candidate << "/" << p.budget << ", " << fixed(elapsed, 0) << " s, best "
+              << significant(p.best_mean_rms_m * 1e6, 4) << " um mean RMS over the draws, " << p.best_bad
+              << " diverged\n";
+  };
+  const TuneResult result = search_knobs(first, search, &stop, progress);
+  if (result.interrupted || stop.load()) {
+    std::cerr << "tune: interrupted after " << result.trials.size() << " candidates; nothing written (the runs done "
+              << "are in " << search.set.work_dir << ": the same command resumes them)\n";
+    return kExitInterrupted;
+  }
+  Scenario tuned = apply_knobs(first, result.best);
+  MismatchSet nominal = search.set;
+  nominal.draws = 0;
+  const CandidateCost tuned_nominal = evaluate_candidate(tuned, "smc-gp", nominal, &stop);
+  const PlainGain plain =
+      choose_plain_kappa(tuned, search.set, kPlainTvGrowth * tuned_nominal.mean_tv_V, &stop);
+  if (plain.kappa > 0.0) tuned.controller.smc.kappa = plain.kappa;
+  TuneSummary summary;
+  summary.command = o.command;
+  summary.plant_path = o.plant;
+  summary.control_rate_hz = o.target.control_rate_hz;
+  summary.draws = o.draws;
+  summary.first_design = first_design_text(first, plant, o.target);
+  summary.rows.push_back({"first guess, SMC+GP", evaluate_candidate(first, "smc-gp", nominal, &stop),
+                          result.trials[0].cost});
+  summary.rows.push_back({"tuned, SMC+GP", tuned_nominal, result.trials[result.best_trial].cost});
+  summary.rows.push_back({"tuned, plain SMC (kappa " + shortest_double(tuned.controller.smc.kappa) + ")",
+                          evaluate_candidate(tuned, "smc", nominal, &stop),
+                          evaluate_candidate(tuned, "smc", search.set, &stop)});
+  if (stop.load()) return kExitInterrupted;
+  summary.search = result;
+  summary.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+
+  std::ostringstream file;
+  file << "# ehagp tune --plant " << o.plant << " --rate " << shortest_double(o.target.control_rate_hz)
+       << " (docs/tune.md); report: " << fs::path(o.out).stem().string() << "_report.md\n"
+       << dump_changed_toml(o.base, builtin_scenario(o.base), tuned);
+  write_file_atomically(o.out, file.str());
+  std::cout << tune_table(summary.rows);
+  std::printf("tune: %zu candidates, %.1f s; wrote %s (run it with `ehagp run --config %s`)\n", result.trials.size(),
+              summary.wall_time_s, o.out.c_str(), o.out.c_str());
+  write_tune_report(o.out, summary);
+  return kExitOk;
+}
+
+}  // namespace
+
+void add_tune_command(CLI::App& app, Action& action) {
+  auto opts = std::make_shared<TuneOptions>();
+  CLI::App* cmd = app.add_subcommand("tune", "design the controller for an identified plant, a rate and a sensor");
+  cmd->add_option("--plant", opts->plant, "plant file written by `ehagp identify` ([plant] + [identified])")->required();
+  cmd->add_option("--rate", opts->target.control_rate_hz, "control rate, Hz")->required();
+  cmd->add_option("--sensor-quantization", opts->target.sensor.quantization_m, "position resolution of the sensor, m")
+      ->capture_default_str();
+  cmd->add_option("--sensor-noise", opts->target.sensor.noise_std_m, "std of the sensor's Gaussian noise, m")
+      ->capture_default_str();
+  cmd->add_option("--sim-rate", opts->target.sim_rate_hz,
+                  "plant integration rate, Hz: an integer multiple >= 5x the control rate (0: 5x)")
+      ->capture_default_str();
+  cmd->add_option("--base", opts->base, "built-in scenario the design starts from (and the file's base)")
+      ->capture_default_str();
+  cmd->add_option("--set", opts->sets, "override a field of the base first, section.key=value (repeatable)");
+  cmd->add_option("--draws", opts->draws, "mismatch plants per candidate (+-20 % around the identified plant)")
+      ->capture_default_str();
+  cmd->add_option("--candidates", opts->candidates, "evaluations of the search at most, the first guess included")
+      ->capture_default_str();
+  cmd->add_option("--seed", opts->seed, "seed of the mismatch draws")->capture_default_str();
+  cmd->add_option("--jobs", opts->jobs, "parallel runs (0: one per core)")->capture_default_str();
+  cmd->add_option("--out", opts->out, "scenario file to write (.toml); OUT_report.md, OUT_robustness.png beside it")
+      ->required();
+  cmd->callback([opts, &action] {
+    std::string line = "ehagp tune --plant " + opts->plant;
+    line += " --rate " + shortest_double(opts->target.control_rate_hz);
+    if (opts->target.sensor.quantization_m != 0.0) line += " --sensor-quantization " + shortest_double(opts->target.sensor.quantization_m);
+    if (opts->target.sensor.noise_std_m != 0.0) line += " --sensor-noise " + shortest_double(opts->target.sensor.noise_std_m);
+    if (opts->target.sim_rate_hz != 0.0) line += " --sim-rate " + shortest_double(opts->target.sim_rate_hz);
+    line += " --base " + opts->base;
+    for (const std::string& s : opts->sets) line += " --set " + s;
+    line += " --draws " + std::to_string(opts->draws) + " --candidates " + std::to_string(opts->candidates) +
+            " --seed " + std::to_string(opts->seed) + " --out " + opts->out;
+    opts->command = line;
+    action = [opts] { return tune(*opts); };
+  });
+}
+
+}  // namespace ehagp::cli

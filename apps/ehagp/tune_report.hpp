@@ -1,0 +1,38 @@
+#pragma once
+// The outputs of `ehagp tune` beside scenario.toml (docs/tune.md): the
+// before/after table (also printed), OUT_report.md, OUT_robustness.csv and the
+// figure OUT_robustness.png drawn by tools/plot_tune.py (figure_script.hpp: no
+// shell; a missing python3 or matplotlib is a note on stderr, not a failure).
+
+#include <string>
+#include <vector>
+
+#include "ehagp/tune/search.hpp"
+
+namespace ehagp::cli {
+
+struct TuneRow {
+  std::string label;          // e.g. "first guess, SMC+GP"
+  CandidateCost nominal;      // one run on the identified plant
+  CandidateCost mismatch;     // the mismatch set
+};
+
+struct TuneSummary {
+  std::string command;        // the command line, for the report
+  std::string plant_path;
+  double control_rate_hz = 0.0;
+  std::size_t draws = 0;
+  double wall_time_s = 0.0;
+  std::vector<TuneRow> rows;  // first guess, tuned SMC+GP, tuned plain SMC
+  std::string first_design;   // the first guess's rules and values, Markdown
+  TuneResult search;
+};
+
+// The Markdown table of rows (RMS in um, TV in V, divergences).
+std::string tune_table(const std::vector<TuneRow>& rows);
+
+// Writes OUT_report.md, OUT_robustness.csv and (when it can) OUT_robustness.png,
+// OUT being `out` without its extension. Throws std::runtime_error on I/O failures.
+void write_tune_report(const std::string& out, const TuneSummary& summary);
+
+}  // namespace ehagp::cli

@@ -1,0 +1,54 @@
+#pragma once
+// The cost of a candidate scenario in `ehagp tune` (docs/tune.md), measured by
+// the sweep engine (sweep_runner.hpp, the one `ehagp sweep` uses): a Monte Carlo
+// over a mismatch set around the candidate's plant (beta_e, M, Ps, kl, kr,
+// delta_l, delta_r each uniform within +-spread, as configs/sweeps/mismatch.toml),
+// the same draws for every candidate (common random numbers: the draws depend
+// only on the seed and the sample number), in parallel.
+//
+// Each evaluation is a sweep folder WORK/<16 hex>/ named by the hash of what it
+// runs (scenario.toml, the candidate as `base` + changed fields, and the spec):
+// runs.csv, summary.json and plan.txt as `ehagp sweep` writes them. An evaluation
+// found there already is resumed (an interrupted or repeated tune reruns nothing).
+
+#include <atomic>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "ehagp/scenario/scenario.hpp"
+
+namespace ehagp {
+
+struct MismatchSet {
+  std::string base_name;  // the built-in scenario the candidate files name as `base`
+  std::size_t draws = 0;  // 0: the candidate's own plant only (one run)
+  double spread = 0.2;    // relative half-width of each uniform draw
+  std::uint64_t seed = 1;
+  unsigned jobs = 0;  // threads; 0: one per core
+  std::string work_dir;
+};
+
+struct RunOutcome {
+  bool ok = false;      // completed (not diverged, not failed)
+  double rms_error_m = 0.0;
+  double total_variation_u_V = 0.0;
+};
+
+struct CandidateCost {
+  std::string folder;             // the sweep folder of this evaluation
+  std::vector<RunOutcome> runs;   // in draw order
+  std::size_t bad = 0;            // diverged or failed
+  double mean_rms_m = 0.0;        // over the completed runs
+  double worst_rms_m = 0.0;
+  double mean_tv_V = 0.0;
+  double score_m = 0.0;           // mean_rms_m + worst_rms_m: the robust objective
+};
+
+// Throws ConfigError when the candidate cannot be written as a scenario file or
+// the sweep folder is busy, std::runtime_error on I/O failures. Returns with
+// fewer runs than planned only when *stop was set. Allocates.
+CandidateCost evaluate_candidate(const Scenario& candidate, const std::string& controller, const MismatchSet& set,
+                                 const std::atomic<bool>* stop);
+
+}  // namespace ehagp

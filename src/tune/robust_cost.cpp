@@ -1,0 +1,90 @@
+#include "ehagp/tune/robust_cost.hpp"
+
+#include <algorithm>
+#include <filesystem>
+#include <sstream>
+
+#include "ehagp/common/text.hpp"
+#include "ehagp/io/atomic_file.hpp"
+#include "ehagp/io/config_file.hpp"
+#include "ehagp/sweep/run_plan.hpp"
+#include "ehagp/sweep/sweep_runner.hpp"
+
+namespace ehagp {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// The plant fields of configs/sweeps/mismatch.toml.
+constexpr const char* kMismatchFields[] = {"bulk_modulus_Pa", "load_mass_kg", "supply_pressure_Pa",
+                                           "valve_gain_left_m_V", "valve_gain_right_m_V", "deadzone_left_V",
+                                           "deadzone_right_V"};
+constexpr const char* kCandidateFile = "scenario.toml";
+
+std::string spec_text(const std::string& controller, const MismatchSet& set) {
+  std::ostringstream os;
+  os << "[sweep]\nname = \"tune\"\nbase_config = " << quote(kCandidateFile) << "\ncontrollers = [" << quote(controller)
+     << "]\nseed = " << set.seed << "\nsamples = " << std::max<std::size_t>(set.draws, 1) << "\n";
+  if (set.draws > 0) {
+    os << "\n[random.plant]\n";
+    for (const char* f : kMismatchFields) {
+      os << f << " = { dist = \"uniform\", low = " << toml_float(1.0 - set.spread)
+         << ", high = " << toml_float(1.0 + set.spread) << ", relative = true }\n";
+    }
+  }
+  return os.str();
+}
+
+double number(const std::string& cell) { return cell.empty() ? 0.0 : std::stod(cell); }
+
+}  // namespace
+
+CandidateCost evaluate_candidate(const Scenario& candidate, const std::string& controller, const MismatchSet& set,
+                                 const std::atomic<bool>* stop) {
+  const std::string scenario_toml =
+      dump_changed_toml(set.base_name, builtin_scenario(set.base_name), candidate);
+  const std::string spec = spec_text(controller, set);
+  const fs::path folder = fs::path(set.work_dir) / text_fingerprint(scenario_toml + spec);
+  fs::create_directories(folder);
+  if (!fs::exists(folder / kCandidateFile)) write_file_atomically((folder / kCandidateFile).string(), scenario_toml);
+  const SweepSpec parsed = parse_sweep_spec(spec, (folder / "tune-spec.toml").string(), folder.string());
+
+  SweepOptions options;
+  options.out_dir = folder.string();
+  options.jobs = set.jobs;
+  const SweepReport report = run_sweep(parsed, options, stop);
+
+  CandidateCost cost;
+  cost.folder = folder.string();
+  const RunsTable& t = report.table;
+  const std::size_t status = t.column("status");
+  const std::size_t rms = t.column("rms_error_m");
+  const std::size_t tv = t.column("total_variation_u_V");
+  double sum_rms = 0.0;
+  double sum_tv = 0.0;
+  std::size_t ok = 0;
+  for (const auto& row : t.rows) {
+    RunOutcome r;
+    r.ok = row[status] == "ok";
+    if (r.ok) {
+      r.rms_error_m = number(row[rms]);
+      r.total_variation_u_V = number(row[tv]);
+      sum_rms += r.rms_error_m;
+      sum_tv += r.total_variation_u_V;
+      cost.worst_rms_m = std::max(cost.worst_rms_m, r.rms_error_m);
+      ++ok;
+    } else {
+      ++cost.bad;
+    }
+    cost.runs.push_back(r);
+  }
+  if (ok > 0) {
+    cost.mean_rms_m = sum_rms / static_cast<double>(ok);
+    cost.mean_tv_V = sum_tv / static_cast<double>(ok);
+  }
+  cost.score_m = cost.mean_rms_m + cost.worst_rms_m;
+  return cost;
+}
+
+}  // namespace ehagp
