@@ -36,7 +36,8 @@ def main(argv):
     ax1.set_title(f"{len(first) + bad[0]} mismatch plants; diverged: {bad[0]} → {bad[1]}")
     if len(first) == len(tuned):
         ax2.plot(first, tuned, ".")
-        lim = [0, max(first + tuned + [1e-9]) * 1.05]
+        both = first + tuned
+        lim = [min(both) * 0.97, max(both) * 1.03] if both else [0, 1]
         ax2.plot(lim, lim, "k--", lw=0.8, label="equal")
         ax2.set_xlim(lim)
         ax2.set_ylim(lim)

@@ -16,6 +16,7 @@ valve gains and dead-zone edges changed by up to +-30 %), as a rig engineer woul
 import argparse
 import json
 import os
+import shutil
 import subprocess
 import sys
 import time
@@ -35,6 +36,26 @@ def run(argv):
     return subprocess.run(argv, check=True, capture_output=True, text=True)
 
 
+def toml_value(v):
+    if isinstance(v, bool):
+        return "true" if v else "false"
+    if isinstance(v, str):
+        return json.dumps(v)  # a TOML basic string
+    if isinstance(v, list):
+        return "[" + ", ".join(toml_value(x) for x in v) + "]"
+    return repr(v)
+
+
+def on_true_plant(tuned, true_plant, path):
+    """The tuned scenario with the TRUE plant as [plant] (the rig), written to path."""
+    with open(tuned, "rb") as f:
+        doc = tomllib.load(f)
+    doc["plant"] = true_plant
+    with open(path, "w") as f:
+        for section, table in doc.items():
+            f.write(f"[{section}]\n" + "".join(f"{k} = {toml_value(v)}\n" for k, v in table.items()) + "\n")
+
+
 def metrics(ehagp, config, sets, controller, out):
     r = subprocess.run([ehagp, "run", "--config", config, "--controller", controller, "--out", out] + sets,
                        capture_output=True, text=True)
@@ -45,6 +66,7 @@ def metrics(ehagp, config, sets, controller, out):
 
 
 def sweep(ehagp, spec_text, path, out, sets, jobs):
+    shutil.rmtree(out, ignore_errors=True)  # this script's own folder: a new plan each time
     with open(path, "w") as f:
         f.write(spec_text)
     run([ehagp, "sweep", path, "--out", out, "--jobs", str(jobs)] + sets)
@@ -53,10 +75,7 @@ def sweep(ehagp, spec_text, path, out, sets, jobs):
 
 
 def stat(group, metric, key):
-    for m in group["metrics"]:
-        if m["metric"] == metric:
-            return m[key]
-    raise KeyError(metric)
+    return group["metrics"][metric][key]
 
 
 def main(argv):
@@ -98,14 +117,18 @@ def main(argv):
             ["--draws", str(a.draws), "--candidates", str(a.candidates), "--jobs", str(jobs), "--out", tuned])
         wall = time.monotonic() - start
         # The true plant: the scenario's [plant] is the identified one; the rig's is this.
-        true_sets = sets
-        gp = metrics(ehagp, tuned, true_sets, "smc-gp", os.path.join(d, "run_gp"))
-        smc = metrics(ehagp, tuned, true_sets, "smc", os.path.join(d, "run_smc"))
+        true_plant = {k: defaults[k] * factors.get(k, 1.0) for k in defaults}
+        on_true_plant(tuned, true_plant, os.path.join(d, "verify.toml"))
+        true_sets = []
+        verify = os.path.join(d, "verify.toml")
+        gp = metrics(ehagp, verify, true_sets, "smc-gp", os.path.join(d, "run_gp"))
+        smc = metrics(ehagp, verify, true_sets, "smc", os.path.join(d, "run_smc"))
         first_cfg = os.path.join(d, "first.toml")  # the first guess: tune with one candidate
         run([ehagp, "tune", "--plant", plant, "--rate", f"{a.rate:g}"] + SENSOR +
             ["--draws", "1", "--candidates", "1", "--jobs", str(jobs), "--out", first_cfg])
-        first = metrics(ehagp, first_cfg, true_sets, "smc-gp", os.path.join(d, "run_first"))
-        rel = os.path.basename(tuned)
+        on_true_plant(first_cfg, true_plant, os.path.join(d, "verify_first.toml"))
+        first = metrics(ehagp, os.path.join(d, "verify_first.toml"), true_sets, "smc-gp", os.path.join(d, "run_first"))
+        rel = "verify.toml"
         grid = sweep(ehagp, f'[sweep]\nbase_config = "{rel}"\ncontrollers = ["smc"]\n\n[grid]\n'
                             f'"controller.kappa" = {KAPPAS}\n"controller.phi" = {PHIS}\n',
                      os.path.join(d, "plain_grid.toml"), os.path.join(d, "plain_grid"), true_sets, jobs)
