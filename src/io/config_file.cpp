@@ -3,6 +3,7 @@
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <limits>
 #include <map>
@@ -14,6 +15,7 @@
 #include "ehagp/common/name_table.hpp"
 #include "ehagp/common/text.hpp"
 #include "ehagp/io/csv_cells.hpp"
+#include "ehagp/io/reference_csv.hpp"
 #include "ehagp/io/text_file.hpp"
 #include "ehagp/scenario/scenario_fields.hpp"
 #include "ehagp/io/toml_type_name.hpp"
@@ -215,15 +217,20 @@ bool number_out_of_range(const std::string& value) {
   return errno == ERANGE && !value.empty() && end == value.c_str() + value.size();
 }
 
-void apply_table(Scenario& scenario, const toml::table& root, const std::string& source, bool with_lines) {
+// base_dir: where a relative trajectory.file is (the scenario file's folder; empty: the working directory).
+void apply_table(Scenario& scenario, const toml::table& root, const std::string& source, bool with_lines,
+                 const std::filesystem::path& base_dir = {}) {
   Scenario candidate = scenario;
   TomlLoader loader(root, source, with_lines);
   visit_scenario_fields(candidate, loader);
   loader.check_unknown();
   try {
+    load_reference_file(candidate.trajectory, base_dir);
     candidate.validate();
   } catch (const FieldError& e) {
     throw ConfigError(loader.where(e.field()) + e.what());
+  } catch (const InputError& e) {
+    throw InputError(loader.where("trajectory.file") + "trajectory.file: " + e.what());
   }
   scenario = std::move(candidate);
 }
@@ -300,7 +307,7 @@ Scenario load_scenario_file(const std::string& path, const Scenario& base) {
   }
   // [identified]: the estimates `ehagp identify` writes beside its [plant] (docs/identify.md), for people.
   root.erase("identified");
-  apply_table(s, root, path, true);
+  apply_table(s, root, path, true, std::filesystem::path(path).parent_path());
   return s;
 }
 

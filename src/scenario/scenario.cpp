@@ -66,6 +66,37 @@ Scenario mismatch_scenario() {
   return s;
 }
 
+// cobem2019-tuned's controller on a smoothed step (issue 17): 0.1 m over a 4 s rise from t = 1 s.
+Scenario step_scenario() {
+  Scenario s = tuned_scenario();
+  s.name = "cobem2019-step";
+  s.description =
+      "cobem2019-tuned on a smoothed step of 0.1 m from t = 1 s over a 4 s rise (the 7th-order polynomial of "
+      "point-to-point: speed <= 0.055 m/s, jerk <= 0.082 m/s^3), 20 s.";
+  s.trajectory.kind = TrajectoryKind::kStep;
+  s.trajectory.amplitude_m = 0.1;
+  s.trajectory.start_time_s = 1.0;
+  s.trajectory.rise_time_s = 4.0;
+  s.simulation.duration_s = 20.0;
+  return s;
+}
+
+// cobem2019-tuned's controller on a chirp (issue 17): 0.05 [1 - cos phi], 0.01 -> 0.1 Hz over 60 s.
+Scenario chirp_scenario() {
+  Scenario s = tuned_scenario();
+  s.name = "cobem2019-chirp";
+  s.description =
+      "cobem2019-tuned on a chirp 0.05 [1 - cos phi(t)] m whose frequency sweeps linearly from 0.01 Hz to 0.1 Hz "
+      "over the 60 s of the run (the paper's cosine is 0.033 Hz).";
+  s.trajectory.kind = TrajectoryKind::kChirp;
+  s.trajectory.amplitude_m = 0.05;
+  s.trajectory.chirp_start_hz = 0.01;
+  s.trajectory.chirp_end_hz = 0.1;
+  s.trajectory.chirp_time_s = 60.0;
+  s.simulation.duration_s = 60.0;
+  return s;
+}
+
 // cobem2019-tuned at another rate and sensor, with the rate-aware design (docs/rates.md).
 struct RateScenario {
   const char* name;
@@ -121,7 +152,8 @@ void Scenario::validate() const {
 }
 
 std::vector<std::string> builtin_scenario_names() {
-  std::vector<std::string> names{"cobem2019", "cobem2019-tuned", "cobem2019-noise", "cobem2019-mismatch"};
+  std::vector<std::string> names{"cobem2019",          "cobem2019-tuned", "cobem2019-noise",
+                                 "cobem2019-mismatch", "cobem2019-step",  "cobem2019-chirp"};
   for (const RateScenario& r : kRateScenarios) names.emplace_back(r.name);
   return names;
 }
@@ -131,6 +163,8 @@ Scenario builtin_scenario(const std::string& name) {
   if (name == "cobem2019-tuned") return tuned_scenario();
   if (name == "cobem2019-noise") return noise_scenario();
   if (name == "cobem2019-mismatch") return mismatch_scenario();
+  if (name == "cobem2019-step") return step_scenario();
+  if (name == "cobem2019-chirp") return chirp_scenario();
   for (const RateScenario& r : kRateScenarios) {
     if (name == r.name) return rate_scenario(r);
   }

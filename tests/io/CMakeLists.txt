@@ -14,3 +14,7 @@ target_link_libraries(io_fuzz_regression_test PRIVATE ehagp)
 
 ehagp_add_test(io_log_table_test log_table_test.cpp)
 target_link_libraries(io_log_table_test PRIVATE ehagp_io)
+
+# Issue 17: trajectory.kind = "csv".
+ehagp_add_test(io_reference_csv_test reference_csv_test.cpp)
+target_link_libraries(io_reference_csv_test PRIVATE ehagp_io)

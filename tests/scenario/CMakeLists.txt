@@ -10,3 +10,7 @@ target_link_libraries(rate_design_test PRIVATE ehagp)
 # Issue 14: ControllerParams{} = cobem2019-tuned, ControllerParams::paper() = cobem2019.
 ehagp_add_test(controller_defaults_test controller_defaults_test.cpp)
 target_link_libraries(controller_defaults_test PRIVATE ehagp_io)
+
+# Issue 17: the closed loop tracks each new reference kind.
+ehagp_add_test(reference_tracking_test reference_tracking_test.cpp)
+target_link_libraries(reference_tracking_test PRIVATE ehagp_io)

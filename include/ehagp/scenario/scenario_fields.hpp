@@ -62,14 +62,28 @@ void visit_scenario_fields(Scenario& s, Visitor&& v) {
 
   TrajectoryParams& tr = s.trajectory;
   v("trajectory", "kind", tr.kind,
-    "cosine: offset + A[1 - cos(2 pi t/T)] | sine | point-to-point | external (streamed by a rig)");
-  v("trajectory", "amplitude_m", tr.amplitude_m, "A, m (cosine, sine)");
-  v("trajectory", "period_s", tr.period_s, "T, s, > 0 (cosine, sine)");
-  v("trajectory", "offset_m", tr.offset_m, "offset, m (cosine, sine)");
+    "cosine: offset + A[1 - cos(2 pi t/T)] | sine | point-to-point | step | square | chirp | multisine | csv | "
+    "external (streamed by a rig)");
+  v("trajectory", "amplitude_m", tr.amplitude_m, "A, m (cosine, sine, step, square, chirp)");
+  v("trajectory", "period_s", tr.period_s, "T, s, > 0 (cosine, sine, square)");
+  v("trajectory", "offset_m", tr.offset_m, "offset, m (cosine, sine, step, square, chirp, multisine)");
   v("trajectory", "start_m", tr.start_m, "start position, m (point-to-point)");
   v("trajectory", "end_m", tr.end_m, "end position, m (point-to-point)");
-  v("trajectory", "start_time_s", tr.start_time_s, "time the move begins, s, >= 0 (point-to-point)");
+  v("trajectory", "start_time_s", tr.start_time_s, "time the move begins, s, >= 0 (point-to-point, step, square)");
   v("trajectory", "move_time_s", tr.move_time_s, "duration of the move, s, > 0 (point-to-point)");
+  v("trajectory", "rise_time_s", tr.rise_time_s,
+    "duration of the smoothed step, s, > 0 (step; square: <= period_s / 2); jerk <= 52.5 |A| / rise^3");
+  v("trajectory", "chirp_start_hz", tr.chirp_start_hz,
+    "frequency at t = 0, Hz, >= 0 (chirp: offset + A[1 - cos(phi)], swept linearly)");
+  v("trajectory", "chirp_end_hz", tr.chirp_end_hz, "frequency at chirp_time_s and after, Hz, >= 0 (chirp)");
+  v("trajectory", "chirp_time_s", tr.chirp_time_s, "duration of the linear sweep, s, > 0 (chirp)");
+  v("trajectory", "amplitudes_m", tr.amplitudes_m, "A_i of each sine, m, finite (multisine)");
+  v("trajectory", "frequencies_hz", tr.frequencies_hz, "f_i of each sine, Hz, >= 0, as many as amplitudes_m (multisine)");
+  v("trajectory", "phases_rad", tr.phases_rad, "phi_i of each sine, rad, as many as amplitudes_m (multisine)");
+  v("trajectory", "file", tr.file,
+    "CSV with header t,xd or t,xd,xd_dot,xd_ddot,xd_dddot (s, m, m/s, m/s^2, m/s^3), relative to the scenario file (csv)");
+  v("trajectory", "smoothing_s", tr.smoothing_s,
+    "window of the local cubic that smooths xd and estimates its derivatives, s, > 0 (csv without derivative columns)");
 
   ControllerParams& c = s.controller;
   SmcParams& smc = c.smc;
