@@ -3,13 +3,16 @@
 // controller trained on in a logged run, printed and written as a [gp] TOML
 // snippet for --config.
 
+#include <chrono>
 #include <cmath>
+#include <functional>
 #include <filesystem>
 #include <iostream>
 #include <memory>
 #include <sstream>
 
 #include "command.hpp"
+#include "fit_check.hpp"
 #include "ehagp/common/field_error.hpp"
 #include "ehagp/control/controller.hpp"
 #include "ehagp/control/controller_modes.hpp"
@@ -43,6 +46,8 @@ struct FitGpOptions {
   std::string prior_mean = "zero";
   double b_hat = 0.0;
   std::string out;
+  bool check = false;     // --check: the closed loop before and after (fit_check.hpp)
+  std::string scenario;   // --scenario for --check when no config.toml is beside the log
   bool prior_mean_given = false;  // --prior-mean / --b-hat on the command line: they win over config.toml
   bool b_hat_given = false;
 };
@@ -181,6 +186,50 @@ std::string snippet(const FitGpOptions& o, GpPriorMean prior_mean, const GpFitRe
   return os.str();
 }
 
+// Share of the labels' variance a straight line in u[k-1] explains (the squared correlation), or NaN.
+double held_input_share(const LoggedGpPairs& pairs) {
+  double n = 0, sl = 0, su = 0, sll = 0, suu = 0, slu = 0;
+  for (Eigen::Index i = 0; i < pairs.labels.size(); ++i) {
+    const double l = pairs.labels(i), u = pairs.held_u(i);
+    if (!std::isfinite(l) || !std::isfinite(u)) continue;
+    n += 1, sl += l, su += u, sll += l * l, suu += u * u, slu += l * u;
+  }
+  const double vl = sll - sl * sl / n, vu = suu - su * su / n, c = slu - sl * su / n;
+  return n > 1 && vl > 0 && vu > 0 ? c * c / (vl * vu) : NAN;
+}
+
+// The warning of a fit that explains little (sigma_eps >= sigma_f), with the held-input advice
+// when the run's prior mean is zero and the labels follow u[k-1].
+std::string useless_fit_warning(const GpHyperparameters& hp, const LoggedGpPairs& pairs, bool held) {
+  if (hp.noise_std < hp.signal_std) return "";
+  const double share = hp.signal_std * hp.signal_std / (hp.signal_std * hp.signal_std + hp.noise_std * hp.noise_std);
+  std::ostringstream os;
+  os << "fit-gp: warning: the fit explains little: noise_std = " << significant(hp.noise_std, 4)
+     << " >= signal_std = " << significant(hp.signal_std, 4) << " (the GP's share of the label variance, "
+     << "sigma_f^2 / (sigma_f^2 + sigma_eps^2), is " << fixed(100.0 * share, 1)
+     << " %): the GP would mostly average noise, and these values can make tracking worse (try --check)\n";
+  const double u_share = held_input_share(pairs);
+  if (!held && std::isfinite(u_share) && u_share >= 0.5) {
+    os << "fit-gp: the labels are dominated by b_hat u[k-1] (a line in u[k-1] explains " << fixed(100.0 * u_share, 1)
+       << " % of their variance): fit what the input does not explain with --prior-mean held-input, and run with "
+          "--set gp.prior_mean=held-input\n";
+  }
+  return os.str();
+}
+
+// Progress on stderr, at most one line a second (the first after a second).
+std::function<void(const GpFitProgress&)> throttled_progress() {
+  const auto start = std::chrono::steady_clock::now();
+  auto last = std::make_shared<std::chrono::steady_clock::time_point>(start);
+  return [start, last](const GpFitProgress& p) {
+    const auto now = std::chrono::steady_clock::now();
+    if (now - *last < std::chrono::seconds(1) && p.done < p.total) return;
+    *last = now;
+    std::cerr << "fit-gp: " << (p.refining ? "refinement" : "restart") << ", " << p.done << " of " << p.total
+              << " searches done, " << fixed(std::chrono::duration<double>(now - start).count(), 1) << " s\n";
+  };
+}
+
 int fit_gp(const FitGpOptions& given) {
   const FitGpOptions o = with_run_config(given);
   std::vector<GpFeature> features;
@@ -216,6 +265,7 @@ int fit_gp(const FitGpOptions& given) {
   fit_options.restarts = o.restarts;
   fit_options.seed = o.seed;
   fit_options.screening_points = o.screening_points;
+  fit_options.progress = throttled_progress();
   GpFitResult fit;
   try {
     fit = fit_hyperparameters(data, fit_options);
@@ -240,12 +290,22 @@ int fit_gp(const FitGpOptions& given) {
               << "\n";
   }
   std::cout << bound_notes(fit, o.features);
+  std::cerr << useless_fit_warning(hp, pairs, held);
   const std::string text = snippet(o, prior_mean, fit, scales, data.size(), cov);
   if (o.out.empty()) {
     std::cout << "\n" << text;
   } else {
     write_file_atomically(o.out, text);
     std::cerr << "fit-gp: wrote " << o.out << "\n";
+  }
+  if (o.check) {
+    std::vector<std::string> fitted{"gp.noise_std=" + toml_float(hp.noise_std),
+                                    "gp.signal_std=" + toml_float(hp.signal_std),
+                                    "gp.lengthscales=" + toml_array(hp.lengthscales),
+                                    "gp.features=" + toml_array(o.features),
+                                    "gp.feature_scales=" + toml_array(scales),
+                                    "gp.prior_mean=" + quote(mode_name(prior_mean))};
+    std::cout << "\n" << check_fit(o.log, o.scenario, fitted);
   }
   return kExitOk;
 }
@@ -278,6 +338,11 @@ void add_fit_gp_command(CLI::App& app, Action& action) {
   CLI::Option* b_hat = cmd->add_option("--b-hat", opts->b_hat,
                                        "the run's b_hat (default: from config.toml beside the log, if there)");
   cmd->add_option("--out", opts->out, "write the TOML snippet here (default: print it)");
+  cmd->add_flag("--check", opts->check,
+                "re-run the closed loop (SMC+GP) of the log's scenario with the run's [gp] and with the fitted one, "
+                "and report the RMS error of both");
+  cmd->add_option("--scenario", opts->scenario,
+                  "the scenario --check runs when no config.toml is beside the log (a built-in name or a file)");
   cmd->callback([opts, prior, b_hat, &action] {
     opts->prior_mean_given = prior->count() > 0;
     opts->b_hat_given = b_hat->count() > 0;

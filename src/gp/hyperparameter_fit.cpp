@@ -145,6 +145,7 @@ GpFitResult fit_hyperparameters(const GpTrainingSet& data, const GpFitOptions& o
     }
     searches.push_back(std::move(opt));
     result.restarts.push_back(std::move(run));
+    if (options.progress) options.progress({r + 1, options.restarts + (result.screened ? kRefinedRestarts : 0), false});
   }
 
   // The restarts by likelihood; without screening the first is the answer, with
@@ -166,6 +167,7 @@ GpFitResult fit_hyperparameters(const GpTrainingSet& data, const GpFitOptions& o
       Vector gradient(opt.x.size());
       if (!std::isfinite(whole(opt.x, gradient))) continue;
       opt = minimize_box_lbfgs(whole, opt.x, lower, upper, options.lbfgs);
+      if (options.progress) options.progress({options.restarts + c + 1, options.restarts + candidates, true});
     }
     if (-opt.value <= result.log_marginal_likelihood) continue;
     result.hyperparameters = from_log_parameters(opt.x);

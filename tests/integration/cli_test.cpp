@@ -566,6 +566,32 @@ TEST_F(CliTest, FitGpReadsPriorMeanAndBHatFromTheRunsConfig) {
   EXPECT_NE(zero.out.find("prior_mean = \"zero\""), std::string::npos) << zero.out;
 }
 
+// Issue 17, item 3: on the paper's GP (prior mean zero) of a tuned run the labels are mostly -b_hat u:
+// the fit explains little, and fit-gp says so, suggests the held-input prior, shows its progress, and
+// --check re-runs the run's own closed loop (the same RMS e as the run printed) and the fitted one.
+TEST_F(CliTest, FitGpWarnsOfAUselessFitAndChecksTheClosedLoop) {
+  const CliResult base = run("run --scenario cobem2019-tuned --controller smc-gp --out tuned");  // the 90 s of issue 17
+  ASSERT_EQ(base.code, 0) << base.err;
+  std::smatch row;
+  ASSERT_TRUE(std::regex_search(base.out, row, std::regex("\\| smc-gp \\| ([0-9.]+) \\|"))) << base.out;
+  const CliResult r = run("fit-gp tuned/log.csv --max-points 200 --restarts 2 --check");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.err.find("fit-gp: warning: the fit explains little: noise_std = "), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("--prior-mean held-input"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("2 of 2 searches done"), std::string::npos) << r.err;  // the last progress line is always shown
+  EXPECT_NE(r.out.find("check: the closed loop of cobem2019-tuned (from tuned/config.toml), SMC+GP, 90 s:"),
+            std::string::npos)
+      << r.out;
+  EXPECT_NE(r.out.find("RMS e with the run's [gp]:  " + row[1].str() + " mm"), std::string::npos) << r.out;
+  EXPECT_TRUE(std::regex_search(r.out, std::regex("RMS e with the fitted \\[gp\\]: ([0-9.]+ mm \\([0-9.]+x (better|worse)\\)|diverged)")))
+      << r.out;
+  // Without a config.toml beside the log, --check needs --scenario.
+  fs::remove(work_ / "tuned" / "config.toml");
+  const CliResult lost = run("fit-gp tuned/log.csv --max-points 50 --restarts 1 --prior-mean zero --check");
+  EXPECT_EQ(lost.code, 2) << lost.err;
+  EXPECT_NE(lost.err.find("give it with --scenario NAME"), std::string::npos) << lost.err;
+}
+
 // `ehagp schema --json` prints both schemas (tests/sweep/record_schema_test.cpp checks their order).
 TEST_F(CliTest, SchemaJsonListsTheMetricsAndTheLogColumns) {
   const CliResult r = run("schema --json");

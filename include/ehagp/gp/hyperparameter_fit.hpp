@@ -16,6 +16,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 #include <Eigen/Dense>
@@ -38,6 +39,13 @@ struct GpFitBounds {
 // Throws std::invalid_argument if the targets or an input are constant.
 GpFitBounds default_fit_bounds(const GpTrainingSet& data, bool ard);
 
+// What a fit has done so far, for progress output.
+struct GpFitProgress {
+  std::size_t done = 0;   // searches finished: the restarts, then the refinements of a screened fit
+  std::size_t total = 0;  // restarts + refinements (the number of refinements is known after the restarts)
+  bool refining = false;  // the last one finished was a refinement on the whole set
+};
+
 struct GpFitOptions {
   bool ard = true;             // one lengthscale per input; false: one for all
   std::size_t restarts = 5;    // >= 1 starting points
@@ -46,6 +54,8 @@ struct GpFitOptions {
   bool use_bounds = false;
   std::size_t screening_points = 300;  // 0: every restart on the whole set
   BoxLbfgsOptions lbfgs;
+  // Called after each search (empty: none); the fit's thread, so it should be quick.
+  std::function<void(const GpFitProgress&)> progress;
 };
 
 struct GpFitRestart {
