@@ -18,6 +18,7 @@ trap 'rm -rf "$work"' EXIT
 fit() {  # fit NAME LOG PRIOR FEATURES
   "$ehagp" fit-gp "$work/$2/log.csv" --features "$4" --prior-mean "$3" --b-hat 380 --max-points 500 \
     --out "$work/$1.toml" > "$work/$1.fit.txt" 2>&1
+  sed -i '/ searches done, /d' "$work/$1.fit.txt"  # fit-gp's progress lines depend on the machine's speed
 }
 fit feat-zero log-zero zero xdot,xddot
 fit feat-held log-held held-input xdot,xddot
