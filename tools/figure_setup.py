@@ -1,5 +1,5 @@
-"""What the figure scripts ehagp runs (plot_figures.py, plot_runs.py) share: matplotlib with the Agg backend, the
-paper's style, y-limits that ignore a blow-up, and the atomic save.
+"""What the figure scripts ehagp runs (plot_figures.py, plot_runs.py, plot_tune.py, plot_identify.py) share:
+matplotlib with the Agg backend, the paper's style, y-limits that ignore a blow-up, and the atomic save.
 
 Importing it without matplotlib prints how to install it and exits with status 3 (NO_MATPLOTLIB), which ehagp
 reports as "figures skipped", so ehagp starts no separate probe.

@@ -5,11 +5,9 @@ FIT.csv has the columns t,u,y,y_sim; T_VALIDATION (s) is where the validation pa
 """
 import sys
 
-import matplotlib
+import numpy as np
 
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
+from figure_setup import plt, save  # exits 3 without matplotlib (ehagp: "skipped")
 
 
 def main(argv):
@@ -33,7 +31,7 @@ def main(argv):
         ax.grid(alpha=0.3)
     ax_y.set_title("estimation | validation (dotted line)")
     fig.tight_layout()
-    fig.savefig(argv[2], dpi=110)
+    save(fig, argv[2], dpi=110)
     return 0
 
 

@@ -10,7 +10,6 @@
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
-#include <optional>
 #include <sstream>
 #include <string>
 
@@ -23,7 +22,7 @@
 #include "ehagp/io/atomic_file.hpp"
 #include "ehagp/io/log_table.hpp"
 #include "ehagp/scenario/scenario_fields.hpp"
-#include "child_process.hpp"
+#include "figure_script.hpp"
 #include "interrupt.hpp"
 
 namespace ehagp::cli {
@@ -80,21 +79,11 @@ void draw(const Experiment& e, const OutputErrorFit& fit, const std::string& png
     }
     out.commit();
   }
-  const fs::path script = tools_dir() / "plot_identify.py";
-  const std::optional<std::string> python = find_python();
-  if (!python) {
-    std::cerr << "identify: the figure was not drawn (no python3: looked for /usr/bin/python3, then PATH); the data "
-                 "are in " << csv << "\n";
-    return;
-  }
-  const ChildResult r = run_child({*python, script.string(), csv, png, shortest_double(e.t[fit.estimation_rows])},
-                                  install_interrupt_handler());
-  if (!r.started || r.interrupted || r.exit_code != 0) {
-    std::cerr << "identify: the figure was not drawn (" << *python << " " << script.string()
-              << (!r.started ? " could not be started: " + r.error
-                  : r.interrupted ? std::string(" was interrupted")
-                                  : " exited with " + std::to_string(r.exit_code) + "; it needs matplotlib")
-              << "); the data are in " << csv << "\n";
+  const FigureResult drawn = run_figure_script(
+      "plot_identify.py", {csv, png, shortest_double(e.t[fit.estimation_rows])}, install_interrupt_handler(),
+      std::cerr, "identify");
+  if (drawn != FigureResult::kDrawn) {
+    std::cerr << "identify: the figure was not drawn; the data are in " << csv << "\n";
     return;
   }
   std::cerr << "identify: measured vs simulated in " << png << " (data " << csv << ")\n";
