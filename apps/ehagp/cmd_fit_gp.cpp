@@ -25,6 +25,7 @@
 #include "ehagp/io/log_table.hpp"
 #include "ehagp/io/logged_training_set.hpp"
 #include "ehagp/common/text.hpp"
+#include "progress_throttle.hpp"
 
 namespace ehagp::cli {
 namespace {
@@ -220,11 +221,10 @@ std::string useless_fit_warning(const GpHyperparameters& hp, const LoggedGpPairs
 // Progress on stderr, at most one line a second (the first after a second).
 std::function<void(const GpFitProgress&)> throttled_progress() {
   const auto start = std::chrono::steady_clock::now();
-  auto last = std::make_shared<std::chrono::steady_clock::time_point>(start);
-  return [start, last](const GpFitProgress& p) {
+  auto throttle = std::make_shared<ProgressThrottle>(std::chrono::seconds(1), start);
+  return [start, throttle](const GpFitProgress& p) {
+    if (!throttle->due(p.done >= p.total)) return;
     const auto now = std::chrono::steady_clock::now();
-    if (now - *last < std::chrono::seconds(1) && p.done < p.total) return;
-    *last = now;
     std::cerr << "fit-gp: " << (p.refining ? "refinement" : "restart") << ", " << p.done << " of " << p.total
               << " searches done, " << fixed(std::chrono::duration<double>(now - start).count(), 1) << " s\n";
   };

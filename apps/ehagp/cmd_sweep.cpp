@@ -16,6 +16,7 @@
 #include "ehagp/sweep/sweep_runner.hpp"
 #include "interrupt.hpp"
 #include "output_size.hpp"
+#include "progress_throttle.hpp"
 
 namespace ehagp::cli {
 namespace fs = std::filesystem;
@@ -41,9 +42,7 @@ struct MergeOptions {
 class ProgressPrinter {
  public:
   void operator()(const SweepProgress& p) {
-    const auto now = std::chrono::steady_clock::now();
-    if (p.done < p.total && now - last_ < std::chrono::milliseconds(100)) return;
-    last_ = now;
+    if (!throttle_.due(p.done >= p.total)) return;
     std::cerr << "\r" << progress_line(p) << "\033[K" << std::flush;
     drawn_ = true;
   }
@@ -52,7 +51,7 @@ class ProgressPrinter {
   }
 
  private:
-  std::chrono::steady_clock::time_point last_{};
+  ProgressThrottle throttle_{std::chrono::milliseconds(100)};
   bool drawn_ = false;
 };
 

@@ -21,6 +21,7 @@
 #include "ehagp/tune/search.hpp"
 #include "interrupt.hpp"
 #include "tune_report.hpp"
+#include "progress_throttle.hpp"
 
 namespace ehagp::cli {
 namespace {
@@ -102,12 +103,10 @@ int tune(const TuneOptions& o) {
   search.set.work_dir = fs::path(o.out).replace_extension("").string() + "_runs";
   std::cerr << "tune: " << o.candidates << " candidates at most, " << o.draws << " mismatch draws each, work in "
             << search.set.work_dir << "\n";
-  auto last = std::chrono::steady_clock::now() - std::chrono::hours(1);
+  ProgressThrottle throttle(std::chrono::seconds(1));
   const auto progress = [&](const TuneProgress& p) {
-    const auto now = std::chrono::steady_clock::now();
-    if (now - last < std::chrono::seconds(1) && p.candidate < p.budget) return;
-    last = now;
-    const double elapsed = std::chrono::duration<double>(now - start).count();
+    if (!throttle.due(p.candidate >= p.budget)) return;
+    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     std::cerr << "tune: candidate " << p.candidate << "/" << p.budget << ", " << fixed(elapsed, 0) << " s, best "
               << significant(p.best_mean_rms_m * 1e6, 4) << " um mean RMS over the draws, " << p.best_bad
               << " diverged\n";
