@@ -11,6 +11,7 @@
 #include "ehagp/io/atomic_file.hpp"
 #include "ehagp/io/config_file.hpp"
 #include "ehagp/plant/eha_params.hpp"
+#include "ehagp/scenario/envelope_check.hpp"
 #include "experiment.hpp"
 #include "interrupt.hpp"
 
@@ -95,6 +96,32 @@ std::string literal_section(const Scenario& s, const std::vector<Metrics>& runs)
   return os.str();
 }
 
+// The actuator's envelope (docs/envelope.md) and the paper's reference against it.
+std::string envelope_section(const Scenario& s) {
+  const EnvelopeCheck c = check_reference(s);
+  const Envelope& e = c.envelope;
+  const DerivedQuantities q = derived_quantities(s.plant, e.u_max_V);
+  std::ostringstream os;
+  os << "## The actuator's envelope\n\n"
+     << "What the plant can do with a +-" << significant(e.u_max_V, 3) << " V amplifier"
+     << (c.limit_assumed ? " (the scenario sets no limit, `controller.u_max_V = 0`: a real amplifier's is assumed)" : "")
+     << ", from eqs. (2)-(4) (`ehagp params`): v_max = " << significant(1e3 * e.v_max_extend_m_s, 3)
+     << " mm/s extending, " << significant(1e3 * e.v_max_retract_m_s, 3) << " mm/s retracting (steady no-load "
+     << "velocity at +-u_max), a_max = Ps Ap / M = " << significant(e.a_max_m_s2, 3) << " m/s^2, omega_h = "
+     << fixed(q.omega_h_hz, 1) << " Hz, zeta_h = " << significant(q.zeta_h, 3)
+     << ". A cosine x_d = A (1 - cos 2 pi f t) is feasible for A <= min v_max / (2 pi f):\n\n| f (Hz) |";
+  for (const EnvelopeFrequency& f : kEnvelopeFrequencies) os << " " << significant(f.hz, 3) << " |";
+  os << "\n|---|";
+  for (std::size_t i = 0; i < kEnvelopeFrequencies.size(); ++i) os << "---:|";
+  os << "\n| A_max (mm) |";
+  for (const double a : e.cosine_amplitude_max_m) os << " " << significant(1e3 * a, 3) << " |";
+  os << "\n\nThe paper's reference asks " << significant(1e3 * c.demand.peak_speed_extend_m_s, 3) << " mm/s: "
+     << significant(c.ratio, 3) << "x the envelope"
+     << (c.ratio > 1.0 ? "; a real rig would saturate (`reference_envelope_ratio` in metrics.json)" : "")
+     << ".\n\n";
+  return os.str();
+}
+
 std::string tuned_section(const Scenario& literal, const Scenario& s, const std::vector<Metrics>& runs) {
   const Metrics& smc = find(runs, CompensatorKind::kNone);
   const Metrics& gp = find(runs, CompensatorKind::kGp);
@@ -136,6 +163,7 @@ int reproduce(const ReproduceOptions& o) {
   std::vector<std::string> dirs;
   for (const Scenario* s : {&literal, &tuned}) {
     dirs.push_back((fs::path(o.out) / s->name).string());
+    warn_outside_envelope(*s, std::cerr);
     CompareResult r = compare_to_dir(*s, dirs.back(), stop, false, std::cerr);
     (s == &literal ? literal_runs : tuned_runs) = r.runs;
     all.insert(all.end(), r.runs.begin(), r.runs.end());
@@ -155,12 +183,14 @@ int reproduce(const ReproduceOptions& o) {
          << "## Results\n\n" << table << "\nThe columns, as `ehagp schema --json` lists them:\n\n"
          << metrics_table_legend() << "\n" << sqrt_clamp_warnings(all)
          << literal_section(literal, literal_runs) << tuned_section(literal, tuned, tuned_runs)
+         << envelope_section(literal)
          << "## Figures (scenario `" << tuned.name << "`)\n\n";
   for (const std::string& f : figure_stems()) report << "![" << f << "](" << tuned.name << "/" << f << ".png)\n";
   report << "\nThe same figures for the literal scenario are in `" << literal.name << "/`.\n";
   fs::create_directories(o.out);
   write_file_atomically((fs::path(o.out) / "report.md").string(), report.str());
   std::cout << table;
+  warn_flagged_runs(all, std::cerr);
   std::cerr << "reproduce: wrote " << o.out << "/report.md\n";
   return figures_failed ? kExitFailure : kExitOk;
 }

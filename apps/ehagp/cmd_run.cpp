@@ -64,9 +64,11 @@ int run(const RunOptions& o) {
   s.validate();
   check_output_size(static_cast<double>(s.simulation.tick_count()), kLogRowBytes, o.force, o.out + "/log.csv");
   const auto& stop = install_interrupt_handler();
+  warn_outside_envelope(s, std::cerr);
   const std::vector<Metrics> runs{run_to_dir(s, o.out, stop, o.scenario.sets)};
   std::cout << metrics_table(runs);
   report_stops(runs, o.out, false);
+  warn_flagged_runs(runs, std::cerr);
   std::cerr << "run: wrote " << o.out << "/log.csv, metrics.json and config.toml\n";
   return exit_code(runs);
 }
@@ -78,9 +80,11 @@ int compare(const CompareOptions& o) {
   check_output_size(static_cast<double>(runs * s.simulation.tick_count()), kLogRowBytes, o.force,
                     o.out + "/<controller>/log.csv");
   const auto& stop = install_interrupt_handler();
+  warn_outside_envelope(s, std::cerr);
   const CompareResult r = compare_to_dir(s, o.out, stop, !o.no_figures, std::cerr, o.scenario.sets, o.controllers);
   std::cout << metrics_table(r.runs);
   report_stops(r.runs, o.out, true);
+  warn_flagged_runs(r.runs, std::cerr);
   if (stop.load() || r.figures == FigureResult::kInterrupted) {
     std::cerr << "compare: interrupted; " << o.out << " holds only the runs finished so far\n";
     return kExitInterrupted;

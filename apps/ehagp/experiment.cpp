@@ -13,7 +13,9 @@
 #include "ehagp/common/field_error.hpp"
 #include "ehagp/common/name_table.hpp"
 #include "ehagp/common/markdown_cell.hpp"
+#include "ehagp/scenario/envelope_check.hpp"
 #include "ehagp/scenario/run_scenario.hpp"
+#include "ehagp/scenario/run_status.hpp"
 
 namespace ehagp::cli {
 namespace fs = std::filesystem;
@@ -88,7 +90,7 @@ namespace {
 // The metrics the table shows, in its order; heads, units and scales from visit_metrics.
 constexpr const char* kTableMetrics[] = {"rms_error_m",         "rms_error_after_5s_m",  "max_abs_error_m",
                                          "rms_u_V",             "total_variation_u_V",   "rms_disturbance_error",
-                                         "two_sigma_coverage"};
+                                         "two_sigma_coverage",  "saturated_share"};
 
 // Four significant digits in the metric's shown unit; "n/a" for a value the run does not have.
 std::string cell(const Metrics& m, const char* name) {
@@ -98,6 +100,17 @@ std::string cell(const Metrics& m, const char* name) {
 
 }  // namespace
 
+void warn_outside_envelope(const Scenario& scenario, std::ostream& log) {
+  const std::string warning = envelope_warning(check_reference(scenario));
+  if (!warning.empty()) log << "warning: " << warning << "\n";
+}
+
+void warn_flagged_runs(const std::vector<Metrics>& runs, std::ostream& log) {
+  for (const Metrics& m : runs) {
+    for (const std::string& w : run_warnings(m)) log << "warning: " << m.scenario << " / " << m.controller << ": " << w << "\n";
+  }
+}
+
 std::string metrics_table(const std::vector<Metrics>& runs) {
   std::ostringstream os;
   os << "| scenario | controller |";
@@ -106,15 +119,9 @@ std::string metrics_table(const std::vector<Metrics>& runs) {
   for (std::size_t i = 0; i < std::size(kTableMetrics); ++i) os << "---:|";
   os << "---|\n";
   for (const Metrics& m : runs) {
-    std::string status = "completed";
-    if (m.diverged) {
-      status = "diverged at t = " + fixed(m.diverged_time_s, 2) + " s";
-    } else if (m.interrupted) {
-      status = "interrupted";
-    }
     os << "| " << markdown_cell(m.scenario) << " | " << markdown_cell(m.controller) << " |";
     for (const char* name : kTableMetrics) os << " " << cell(m, name) << " |";
-    os << " " << status << " |\n";
+    os << " " << markdown_cell(m.status) << " |\n";
   }
   return os.str();
 }
@@ -126,6 +133,7 @@ std::string metrics_table_legend() {
     const std::string si = std::string(f.unit) == "1" ? "a fraction" : f.unit;
     out += std::string("- **") + shown_head(f) + "**: " + f.doc + "; `" + f.name + "` in metrics.json, " + si + "\n";
   }
+  out += std::string("- **status**: ") + metric_spec("status").doc + "; `status` in metrics.json\n";
   return out;
 }
 

@@ -34,6 +34,12 @@ CompareResult compare_to_dir(const Scenario& scenario, const std::string& dir, c
                              bool figures, std::ostream& log, const std::vector<std::string>& overrides = {},
                              const std::vector<std::string>& controllers = {});
 
+// "warning: " + envelope_warning (scenario/envelope_check.hpp) on log, when the reference
+// exceeds the actuator's envelope. Before a run starts.
+void warn_outside_envelope(const Scenario& scenario, std::ostream& log);
+// "warning: <scenario> / <controller>: " + each line of run_warnings (scenario/run_status.hpp) on log.
+void warn_flagged_runs(const std::vector<Metrics>& runs, std::ostream& log);
+
 // A Markdown table of the main metrics, one row per run.
 std::string metrics_table(const std::vector<Metrics>& runs);
 // What each column of metrics_table means, with its unit (from the metrics schema): a Markdown list.

@@ -20,6 +20,7 @@ import numbers
 import os
 import sys
 import tomllib
+import warnings
 
 import numpy as np
 
@@ -28,7 +29,7 @@ from . import _ehagp
 __all__ = [
     "Scenario", "scenario", "scenario_names", "controller_names", "run", "compare", "simulate", "params",
     "RunResult", "Columns", "SmcController", "ControlOutput", "OnlineGp", "fit_gp", "sweep", "SweepResult",
-    "log_columns",
+    "log_columns", "RunWarning",
 ]
 
 ControlOutput = _ehagp.ControlOutput
@@ -176,14 +177,22 @@ class Columns(dict):
         return pd.DataFrame({k: v for k, v in self.items() if isinstance(v, np.ndarray) and v.ndim == 1})
 
 
-class RunResult:
-    """One closed-loop run: .metrics (the dict of metrics.json, SI units) and every
-    log.csv column as a NumPy array: r.t (s), r.x (m), r.u (V), r.d_hat (m/s^3), ...
-    (ehagp.log_columns()); r.columns holds them all."""
+class RunWarning(UserWarning):
+    """A run whose reference exceeds the actuator's envelope, or that completed inaccurate,
+    chattering or saturated (the CLI's warning lines; docs/reliability.md)."""
 
-    def __init__(self, scenario: Scenario, metrics: dict, columns: dict):
+
+class RunResult:
+    """One closed-loop run: .metrics (the dict of metrics.json, SI units), .status
+    (metrics["status"]: "completed", "completed, chatters", "diverged at t = 3.66 s", ...),
+    .warnings (the lines the CLI prints for it) and every log.csv column as a NumPy array:
+    r.t (s), r.x (m), r.u (V), r.d_hat (m/s^3), ... (ehagp.log_columns()); r.columns holds them all."""
+
+    def __init__(self, scenario: Scenario, metrics: dict, columns: dict, warnings_: list[str] | None = None):
         self.scenario = scenario
         self.metrics = metrics
+        self.status = metrics["status"]
+        self.warnings = list(warnings_ or [])
         self.columns = Columns(columns)
 
     def __getattr__(self, name):
@@ -202,7 +211,7 @@ class RunResult:
     def __repr__(self) -> str:
         m = self.metrics
         return (f"RunResult({m['scenario']!r}, {m['controller']!r}, ticks={m['ticks']}, "
-                f"rms_error_m={m['rms_error_m']!r}, diverged={m['diverged']})")
+                f"rms_error_m={m['rms_error_m']!r}, status={m['status']!r})")
 
 
 def run(scenario: Scenario | str = "cobem2019-tuned", controller: str | None = None, **overrides) -> RunResult:
@@ -212,16 +221,19 @@ def run(scenario: Scenario | str = "cobem2019-tuned", controller: str | None = N
     Returns a RunResult: .metrics as in metrics.json (errors in m, voltages in V,
     d in m/s^3, wall_time_s in s), and the log columns as NumPy arrays (one row per
     controller tick, t in s). A run that diverges is returned with
-    metrics["diverged"] True and its rows up to there. Releases the GIL; Ctrl-C
-    stops it with KeyboardInterrupt. ValueError for an invalid scenario.
+    metrics["diverged"] True and its rows up to there. Each warning line of the CLI
+    (a reference outside the envelope, a flagged status) is also issued as a RunWarning.
+    Releases the GIL; Ctrl-C stops it with KeyboardInterrupt. ValueError for an invalid scenario.
     """
     s = _as_scenario(scenario).copy()
     if overrides:
         s.update(overrides)
     if controller is not None:
         s = s.with_controller(controller)
-    text, columns = _ehagp.run(s._core)
-    return RunResult(s, json.loads(text), columns)
+    text, columns, lines = _ehagp.run(s._core)
+    for line in lines:
+        warnings.warn(line, RunWarning, stacklevel=2)
+    return RunResult(s, json.loads(text), columns, lines)
 
 
 def compare(scenario: Scenario | str = "cobem2019-tuned", controllers=("smc", "smc-gp", "smc-oracle"),
@@ -246,7 +258,9 @@ def simulate(t, u, plant: Scenario | str = "cobem2019") -> Columns:
 
 def params(plant: Scenario | str = "cobem2019") -> dict:
     """The plant's derived numbers (ehagp params --json): a0 (1/s^3), a1 (1/s^2), a2 (1/s),
-    omega_h_hz (Hz), b_at_rest_left / b_at_rest_right (m/(s^3 V))."""
+    omega_h_hz (Hz), b_at_rest_left / b_at_rest_right (m/(s^3 V)), zeta_h, and the envelope at the
+    scenario's amplifier limit u_max_V (10 V when it sets none): v_max_extend / v_max_retract (m/s),
+    a_max (m/s^2), A_max_<f>hz (m, the feasible cosine amplitude at f; docs/envelope.md)."""
     return _ehagp.derived_quantities(_as_scenario(plant)._core)
 
 

@@ -10,7 +10,9 @@
 #include "ehagp/io/errors.hpp"
 #include "ehagp/io/run_output.hpp"
 #include "ehagp/plant/eha_plant.hpp"
+#include "ehagp/scenario/envelope_check.hpp"
 #include "ehagp/scenario/run_scenario.hpp"
+#include "ehagp/scenario/run_status.hpp"
 #include "ehagp/sim/open_loop.hpp"
 
 namespace ehagp::python {
@@ -87,12 +89,16 @@ void bind_run(py::module_& m) {
   m.def("run",
         [](const Scenario& scenario) {
           ColumnRecorder recorder(expected_rows(scenario));
+          std::vector<std::string> warnings;  // the CLI's warning lines (run, compare)
+          if (std::string w = envelope_warning(check_reference(scenario)); !w.empty()) warnings.push_back(std::move(w));
           const Metrics metrics =
               call_interruptible([&](const std::atomic<bool>* stop) { return stream_scenario(scenario, &recorder, stop); });
-          return py::make_tuple(metrics_json(metrics), recorder.to_dict());
+          for (const std::string& w : run_warnings(metrics)) warnings.push_back(metrics.controller + ": " + w);
+          return py::make_tuple(metrics_json(metrics), recorder.to_dict(), warnings);
         },
         py::arg("scenario"),
-        "Runs the scenario; returns (metrics.json text, {log column: array}). Releases the GIL; Ctrl-C stops it.");
+        "Runs the scenario; returns (metrics.json text, {log column: array}, [warning lines]). Releases the GIL; "
+        "Ctrl-C stops it.");
 
   m.def("simulate",
         [](const Scenario& scenario, const DoubleArray& t, const DoubleArray& u) {

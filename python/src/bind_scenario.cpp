@@ -9,6 +9,7 @@
 #include "ehagp/common/name_table.hpp"
 #include "ehagp/io/config_file.hpp"
 #include "ehagp/plant/eha_params.hpp"
+#include "ehagp/scenario/envelope_check.hpp"
 #include "ehagp/scenario/scenario.hpp"
 
 namespace ehagp::python {
@@ -66,7 +67,7 @@ void bind_scenario(py::module_& m) {
   m.def("builtin_scenario_names", &builtin_scenario_names);
   m.def("controller_names", &controller_names);
   m.def("derived_quantities", [](const Scenario& s) {
-        const DerivedQuantities q = derived_quantities(s.plant);
+        const DerivedQuantities q = derived_quantities(s.plant, amplifier_limit_V(s.controller));
         py::dict d;
         visit_derived_quantities(q, [&](const char* name, double value, const char*) { d[name] = value; });
         return d;

@@ -1,5 +1,6 @@
 #include "ehagp/plant/eha_params.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <string>
@@ -45,10 +46,33 @@ double flow_gain(const EhaParams& p) {
          (p.total_volume_m3 * p.load_mass_kg);
 }
 
-DerivedQuantities derived_quantities(const EhaParams& p) {
+Envelope actuator_envelope(const EhaParams& p, double u_max_V) {
+  require_positive("amplifier limit u_max_V", u_max_V);
+  Envelope e;
+  e.u_max_V = u_max_V;
+  // Eq. (4): the spool outside the dead zone; eq. (3) at PL = 0: Q = Cd w xv sqrt(Ps / rho); x' = Q / Ap.
+  const double speed_per_spool_m = p.discharge_coefficient * p.orifice_width_m *
+                                   std::sqrt(p.supply_pressure_Pa / p.fluid_density_kg_m3) / p.piston_area_m2;
+  e.v_max_extend_m_s = speed_per_spool_m * p.valve_gain_right_m_V * std::max(0.0, u_max_V - p.deadzone_right_V);
+  e.v_max_retract_m_s = speed_per_spool_m * p.valve_gain_left_m_V * std::max(0.0, u_max_V + p.deadzone_left_V);
+  e.a_max_m_s2 = p.supply_pressure_Pa * p.piston_area_m2 / p.load_mass_kg;
+  for (std::size_t i = 0; i < kEnvelopeFrequencies.size(); ++i) {
+    e.cosine_amplitude_max_m[i] = cosine_amplitude_max_m(e, kEnvelopeFrequencies[i].hz);
+  }
+  return e;
+}
+
+double cosine_amplitude_max_m(const Envelope& e, double frequency_hz) {
+  require_positive("cosine frequency", frequency_hz);
+  return std::min(e.v_max_extend_m_s, e.v_max_retract_m_s) / (2.0 * std::numbers::pi * frequency_hz);
+}
+
+DerivedQuantities derived_quantities(const EhaParams& p, double u_max_V) {
   DerivedQuantities q;
   q.a = linear_coefficients(p);
   q.omega_h_hz = std::sqrt(q.a.a1) / (2.0 * std::numbers::pi);
+  q.zeta_h = q.a.a2 / (2.0 * std::sqrt(q.a.a1));
+  q.envelope = actuator_envelope(p, u_max_V);
   const double gain = flow_gain(p);
   const double root_at_rest = std::sqrt(p.supply_pressure_Pa / p.fluid_density_kg_m3);  // PL = 0
   q.b_at_rest_left = gain * p.valve_gain_left_m_V * root_at_rest;    // eq. (3), u < delta_l

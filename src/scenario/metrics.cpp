@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "ehagp/common/build_info.hpp"
+#include "ehagp/scenario/run_status.hpp"
 
 namespace ehagp {
 namespace {
@@ -36,6 +37,11 @@ void MetricsAccumulator::on_tick(const TickRecord& r) {
     sum_e2_late_ += e * e;
     ++late_;
   }
+  if (r.t >= second_half_from_s_) {
+    sum_e2_steady_ += e * e;
+    ++steady_;
+  }
+  if (rows_ == 0) first_t_ = r.t;
   if (rows_ > 0) {
     itae_ += r.t * std::abs(e) * (r.t - prev_t_);
     total_variation_u_ += std::abs(u - prev_u_);
@@ -68,10 +74,18 @@ Metrics MetricsAccumulator::finish(const RunStatus& status, const std::string& s
     m.rms_u_V = std::sqrt(sum_u2_ / n);
     m.rms_disturbance_error = std::sqrt(sum_dd2_ / n);
     m.two_sigma_coverage = static_cast<double>(covered_) / n;
+    m.saturated_share = static_cast<double>(status.saturations) / n;
   }
+  m.tv_u_V_per_s = prev_t_ > first_t_ ? total_variation_u_ / (prev_t_ - first_t_) : 0.0;
   // A run that stopped before 5 s has no such error: NaN, written as null.
   m.rms_error_after_5s_m =
       late_ > 0 ? std::sqrt(sum_e2_late_ / static_cast<double>(late_)) : std::numeric_limits<double>::quiet_NaN();
+  m.rms_error_second_half_m = steady_ > 0 ? std::sqrt(sum_e2_steady_ / static_cast<double>(steady_))
+                                          : std::numeric_limits<double>::quiet_NaN();
+  // Known only with the reference and the envelope: judge_run (run_status.hpp) fills them in.
+  m.steady_error_share = std::numeric_limits<double>::quiet_NaN();
+  m.chatter_bound_V_per_s = std::numeric_limits<double>::quiet_NaN();
+  m.reference_envelope_ratio = std::numeric_limits<double>::quiet_NaN();
   m.sqrt_clamps = status.sqrt_clamps;
   m.gp_repairs = status.gp_repairs;
   m.saturations = status.saturations;
@@ -80,11 +94,12 @@ Metrics MetricsAccumulator::finish(const RunStatus& status, const std::string& s
   m.diverged_reason = status.diverged_reason;
   m.interrupted = status.interrupted;
   m.wall_time_s = status.wall_time_s;
+  m.status = run_status(m);
   return m;
 }
 
 Metrics compute_metrics(const RunRecord& record, const std::string& scenario, const std::string& controller) {
-  MetricsAccumulator sums;
+  MetricsAccumulator sums(record.ticks.empty() ? 0.0 : 0.5 * record.ticks.back().t);
   for (const TickRecord& r : record.ticks) sums.on_tick(r);
   return sums.finish(record.status, scenario, controller);
 }

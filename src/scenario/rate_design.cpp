@@ -7,6 +7,7 @@
 #include "ehagp/common/field_error.hpp"
 #include "ehagp/common/validate.hpp"
 #include "ehagp/estimate/differentiator.hpp"
+#include "ehagp/scenario/envelope_check.hpp"
 
 namespace ehagp {
 namespace {
@@ -100,6 +101,7 @@ Scenario rate_aware_scenario(const Scenario& base, const std::string& name, doub
   s.controller.gp.prior_mean = GpPriorMean::kHeldInput;
   s.controller.smc.boundary_layer = BoundaryLayer::kBandwidth;
   s.controller.smc.sliding_bandwidth_rad_s = d.sliding_bandwidth_rad_s;
+  s.controller.smc.u_max_V = amplifier_limit_V(base.controller);  // a rig's amplifier (issue 22)
   return s;
 }
 

@@ -1,6 +1,7 @@
 #include "ehagp/scenario/run_scenario.hpp"
 
 #include "ehagp/plant/eha_plant.hpp"
+#include "ehagp/scenario/run_status.hpp"
 #include "ehagp/sim/closed_loop.hpp"
 
 namespace ehagp {
@@ -15,7 +16,8 @@ struct Outcome {
 Outcome run_into(const Scenario& scenario, TickSink* rows, const std::atomic<bool>* stop) {
   const EhaPlant plant(scenario.plant);
   SimulatedController controller(scenario.controller, scenario.trajectory, scenario.simulation.control_period_s());
-  MetricsAccumulator sums;
+  const EnvelopeCheck envelope = check_reference(scenario);
+  MetricsAccumulator sums(0.5 * scenario.simulation.duration_s);
   const double range = scenario.trajectory.range_m();
   Outcome out;
   if (rows != nullptr) {
@@ -25,6 +27,7 @@ Outcome run_into(const Scenario& scenario, TickSink* rows, const std::atomic<boo
     out.status = run_closed_loop(plant, scenario.simulation, scenario.sensor, controller, sums, stop, range);
   }
   out.metrics = sums.finish(out.status, scenario.name, controller_name(scenario));
+  judge_run(out.metrics, envelope, range);
   return out;
 }
 

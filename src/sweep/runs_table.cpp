@@ -8,6 +8,7 @@
 
 #include "ehagp/common/text.hpp"
 #include "ehagp/io/errors.hpp"
+#include "ehagp/scenario/run_status.hpp"
 #include "ehagp/sweep/csv.hpp"
 
 namespace ehagp {
@@ -75,6 +76,7 @@ std::vector<std::string> runs_header(const SweepSpec& spec) {
 std::vector<std::string> run_row(const PlannedRun& run, const Metrics& m) {
   std::string reason;
   if (m.diverged) reason = "diverged at t = " + shortest_double(m.diverged_time_s) + " s: " + m.diverged_reason;
+  if (!m.diverged && run_flags(m) != 0U) reason = m.status;  // "completed, chatters" (run_status.hpp)
   std::vector<std::string> row = row_start(run, m.diverged ? "diverged" : "ok", reason);
   visit_metrics(m, MetricCells{row});
   return row;

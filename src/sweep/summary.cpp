@@ -2,12 +2,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string_view>
 
 #include "ehagp/common/text.hpp"
+#include "ehagp/scenario/run_status.hpp"
 
 namespace ehagp {
 namespace {
@@ -21,6 +23,31 @@ double percentile(const std::vector<double>& sorted, double p) {
 
 bool starts_with(const std::string& s, const char* prefix) { return s.rfind(prefix, 0) == 0; }
 
+double number_cell(const std::string& field) {
+  return field.empty() ? std::numeric_limits<double>::quiet_NaN() : std::strtod(field.c_str(), nullptr);
+}
+
+// The run flags of an ok row, from the metric columns run_flags reads.
+class RowFlags {
+ public:
+  explicit RowFlags(const RunsTable& table)
+      : steady_(table.column("steady_error_share")),
+        tv_(table.column("tv_u_V_per_s")),
+        bound_(table.column("chatter_bound_V_per_s")),
+        saturated_(table.column("saturated_share")) {}
+  unsigned operator()(const std::vector<std::string>& row) const {
+    Metrics m;
+    m.steady_error_share = number_cell(row[steady_]);
+    m.tv_u_V_per_s = number_cell(row[tv_]);
+    m.chatter_bound_V_per_s = number_cell(row[bound_]);
+    m.saturated_share = number_cell(row[saturated_]);
+    return run_flags(m);
+  }
+
+ private:
+  std::size_t steady_, tv_, bound_, saturated_;
+};
+
 // Collects one group's rows, then reduces them to a GroupSummary.
 class GroupBuilder {
  public:
@@ -29,14 +56,19 @@ class GroupBuilder {
       : metrics_(metrics), values_(metrics.size()) {
     group_.controller = std::move(controller);
     group_.grid = std::move(grid);
+    group_.flag_counts.assign(mode_names(RunFlag{}).size(), 0);
   }
 
-  void add(const std::vector<std::string>& row, const std::string& status) {
+  void add(const std::vector<std::string>& row, const std::string& status, unsigned flags) {
     ++group_.runs;
     if (status == "diverged") ++group_.diverged;
     if (status == "failed") ++group_.failed;
     if (status != "ok") return;
     ++group_.ok;
+    if (flags != 0U) ++group_.flagged;
+    for (std::size_t i = 0; i < group_.flag_counts.size(); ++i) {
+      if ((flags & static_cast<unsigned>(mode_names(RunFlag{})[i].value)) != 0U) ++group_.flag_counts[i];
+    }
     for (std::size_t i = 0; i < metrics_.size(); ++i) {
       const std::string& field = row[metrics_[i].second];
       if (field.empty()) continue;
@@ -63,6 +95,8 @@ Json group_json(const GroupSummary& g) {
   const double share = g.runs > 0 ? static_cast<double>(g.diverged) / static_cast<double>(g.runs) : 0.0;
   Json grid = Json::object();
   for (const auto& [axis, value] : g.grid) grid[axis] = value;
+  Json flags = Json::object();
+  for (std::size_t i = 0; i < g.flag_counts.size(); ++i) flags[std::string(mode_names(RunFlag{})[i].name)] = g.flag_counts[i];
   Json metrics = Json::object();
   for (const MetricStats& m : g.metrics) {
     Json s{{"n", m.n}};
@@ -77,7 +111,7 @@ Json group_json(const GroupSummary& g) {
   }
   return Json{{"controller", g.controller}, {"grid", std::move(grid)}, {"runs", g.runs}, {"ok", g.ok},
               {"diverged", g.diverged}, {"failed", g.failed}, {"share_diverged", share},
-              {"metrics", std::move(metrics)}};
+              {"flagged", g.flagged}, {"flags", std::move(flags)}, {"metrics", std::move(metrics)}};
 }
 
 Json groups_json(const std::vector<GroupSummary>& groups) {
@@ -111,25 +145,38 @@ const MetricStats& stats_of(const GroupSummary& g, const std::string& metric) {
   return *std::find_if(g.metrics.begin(), g.metrics.end(), [&](const MetricStats& m) { return m.metric == metric; });
 }
 
+// "0", or "3 (2 inaccurate, 1 chatters)": the flagged ok runs and each flag's count.
+std::string flagged_cell(const GroupSummary& g) {
+  std::string out = std::to_string(g.flagged);
+  std::string parts;
+  for (std::size_t i = 0; i < g.flag_counts.size(); ++i) {
+    if (g.flag_counts[i] == 0) continue;
+    parts += (parts.empty() ? "" : ", ") + std::to_string(g.flag_counts[i]) + " " +
+             std::string(mode_names(RunFlag{})[i].name);
+  }
+  return parts.empty() ? out : out + " (" + parts + ")";
+}
+
 std::string markdown_table(const std::vector<GroupSummary>& groups, const std::vector<std::string>& grid_axes) {
   std::ostringstream os;
   os << "|";
   for (const std::string& a : grid_axes) os << " " << a << " |";
-  os << " controller | runs | diverged | failed |";
+  os << " controller | runs | diverged | failed | flagged |";
   for (const StatColumn& c : kStatColumns) {
     const FieldSpec& f = metric_spec(c.metric);
     os << " " << f.label << " " << c.stat << (c.with_unit ? std::string(" (") + f.shown_unit + ")" : "") << " |";
   }
   os << "\n|";
   for (std::size_t i = 0; i < grid_axes.size(); ++i) os << "---:|";
-  os << "---|---:|---:|---:|";
+  os << "---|---:|---:|---:|---:|";
   for (std::size_t i = 0; i < std::size(kStatColumns); ++i) os << "---:|";
   os << "\n";
   for (const GroupSummary& g : groups) {
     os << "|";
     for (const auto& kv : g.grid) os << " " << kv.second << " |";
     const double share = g.runs > 0 ? 100.0 * static_cast<double>(g.diverged) / static_cast<double>(g.runs) : 0.0;
-    os << " " << g.controller << " | " << g.runs << " | " << fixed(share, 1) << "% | " << g.failed << " |";
+    os << " " << g.controller << " | " << g.runs << " | " << fixed(share, 1) << "% | " << g.failed << " | "
+       << flagged_cell(g) << " |";
     if (stats_of(g, "rms_error_m").n == 0) {
       for (std::size_t i = 0; i < std::size(kStatColumns); ++i) os << " - |";
       os << "\n";
@@ -184,6 +231,7 @@ SweepSummary summarize(const RunsTable& input) {
   }
   const std::size_t controller_col = table.column("controller");
   const std::size_t status_col = table.column("status");
+  const RowFlags row_flags(table);
   std::vector<GroupBuilder> controllers, points;
   std::map<std::string, std::size_t> controller_at, point_at;
   for (const auto& row : table.rows) {
@@ -193,8 +241,10 @@ SweepSummary summarize(const RunsTable& input) {
     out.ok += status == "ok";
     out.diverged += status == "diverged";
     out.failed += status == "failed";
+    const unsigned flags = status == "ok" ? row_flags(row) : 0U;
+    out.flagged += flags != 0U;
     if (controller_at.emplace(c, controllers.size()).second) controllers.emplace_back(c, decltype(GroupSummary::grid){}, metrics);
-    controllers[controller_at[c]].add(row, status);
+    controllers[controller_at[c]].add(row, status, flags);
     if (grid_columns.empty()) continue;
     std::vector<std::pair<std::string, std::string>> grid;
     std::string key = c;
@@ -204,7 +254,7 @@ SweepSummary summarize(const RunsTable& input) {
       key += row[grid_columns[i]];
     }
     if (point_at.emplace(key, points.size()).second) points.emplace_back(c, grid, metrics);
-    points[point_at[key]].add(row, status);
+    points[point_at[key]].add(row, status, flags);
   }
   for (const GroupBuilder& b : controllers) out.by_controller.push_back(b.finish());
   for (const GroupBuilder& b : points) out.by_grid_point.push_back(b.finish());
@@ -218,6 +268,7 @@ std::string summary_json(const SweepSummary& s) {
                {"diverged", s.diverged},
                {"failed", s.failed},
                {"share_diverged", share},
+               {"flagged", s.flagged},
                {"grid_axes", s.grid_axes},
                {"random_axes", s.random_axes},
                {"by_controller", groups_json(s.by_controller)},

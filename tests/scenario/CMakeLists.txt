@@ -14,3 +14,7 @@ target_link_libraries(controller_defaults_test PRIVATE ehagp_io)
 # Issue 17: the closed loop tracks each new reference kind.
 ehagp_add_test(reference_tracking_test reference_tracking_test.cpp)
 target_link_libraries(reference_tracking_test PRIVATE ehagp_io)
+
+# Issue 22: the reference against the actuator's envelope; the run status vocabulary.
+ehagp_add_test(envelope_check_test envelope_check_test.cpp)
+target_link_libraries(envelope_check_test PRIVATE ehagp_scenario)

@@ -6,6 +6,7 @@
 // walk), and their JSON form (metrics.json; SI units).
 
 #include <cstdint>
+#include <limits>
 #include <string>
 #include <type_traits>
 #include <vector>
@@ -23,20 +24,27 @@ struct Metrics {
   double rms_error_m = 0.0;            // e = x - x_d, true position
   double max_abs_error_m = 0.0;
   double rms_error_after_5s_m = 0.0;   // after the initial transient; NaN if the run ended before 5 s
+  double rms_error_second_half_m = 0.0;  // the steady state: t >= duration / 2; NaN if the run ended before
+  double steady_error_share = 0.0;     // rms_error_second_half_m / the reference's range; NaN without a range
   double itae = 0.0;                   // integral of t |e| dt, m s^2
   double rms_u_V = 0.0;
   double max_abs_u_V = 0.0;
   double total_variation_u_V = 0.0;    // sum |u_k - u_{k-1}|
+  double tv_u_V_per_s = 0.0;           // total_variation_u_V over the time run
+  double chatter_bound_V_per_s = 0.0;  // the TV rate above which u chatters (run_status.hpp)
   double rms_disturbance_error = 0.0;  // d_hat - d_true, m/s^3
   double two_sigma_coverage = 0.0;     // share of ticks with |d_true - d_hat| <= 2 sigma_d
   double max_kappa = 0.0;              // m/s^3
+  double reference_envelope_ratio = 0.0;  // the reference's demand over the envelope (envelope_check.hpp)
   std::uint64_t sqrt_clamps = 0;
   std::uint64_t gp_repairs = 0;
   std::uint64_t saturations = 0;
+  double saturated_share = 0.0;        // saturations / ticks
   bool diverged = false;
   double diverged_time_s = 0.0;        // NaN unless diverged
   std::string diverged_reason;
   bool interrupted = false;
+  std::string status;                  // run_status(): completed[, flags] | diverged at t = ... s | interrupted
   std::uint64_t ticks = 0;
   double wall_time_s = 0.0;
 };
@@ -60,6 +68,14 @@ void visit_metrics(M& m, Visitor&& v) {
   v(FieldSpec{.name = "rms_error_after_5s_m", .unit = "m", .doc = "RMS of e after t = 5 s; null if the run ended before",
               .label = "RMS e after 5 s", .shown_unit = "mm", .shown_scale = 1e3},
     m.rms_error_after_5s_m);
+  v(FieldSpec{.name = "rms_error_second_half_m", .unit = "m",
+              .doc = "RMS of e over the second half of the planned run (the steady state); null if it ended before",
+              .label = "RMS e 2nd half", .shown_unit = "mm", .shown_scale = 1e3},
+    m.rms_error_second_half_m);
+  v(FieldSpec{.name = "steady_error_share", .unit = "1",
+              .doc = "rms_error_second_half_m over the reference's range (max x_d - min x_d); null without a range",
+              .label = "steady e / range"},
+    m.steady_error_share);
   v(FieldSpec{.name = "itae", .unit = "m s^2", .doc = "integral of t |e| dt"}, m.itae);
   v(FieldSpec{.name = "rms_u_V", .unit = "V", .doc = "RMS of the control voltage u", .label = "RMS u", .shown_unit = "V"},
     m.rms_u_V);
@@ -68,6 +84,13 @@ void visit_metrics(M& m, Visitor&& v) {
   v(FieldSpec{.name = "total_variation_u_V", .unit = "V",
               .doc = "total variation of u: the sum over the ticks of |u_k - u_(k-1)|", .label = "TV u", .shown_unit = "V"},
     m.total_variation_u_V);
+  v(FieldSpec{.name = "tv_u_V_per_s", .unit = "V/s", .doc = "total_variation_u_V per second of run",
+              .label = "TV u per s", .shown_unit = "V/s"},
+    m.tv_u_V_per_s);
+  v(FieldSpec{.name = "chatter_bound_V_per_s", .unit = "V/s",
+              .doc = "the TV u per second above which the run chatters: 20 V/s + 10 x the reference's feed-forward "
+                     "rate (docs/reliability.md)"},
+    m.chatter_bound_V_per_s);
   v(FieldSpec{.name = "rms_disturbance_error", .unit = "m/s^3",
               .doc = "RMS over the ticks of d_hat - d_true: the compensator's estimate minus the true lumped disturbance",
               .label = "RMS d_hat - d", .shown_unit = "m/s^3"},
@@ -76,12 +99,21 @@ void visit_metrics(M& m, Visitor&& v) {
               .label = "2 sigma coverage"},
     m.two_sigma_coverage);
   v(FieldSpec{.name = "max_kappa", .unit = "m/s^3", .doc = "max of the switching gain kappa_k"}, m.max_kappa);
+  v(FieldSpec{.name = "reference_envelope_ratio", .unit = "1",
+              .doc = "the reference's peak speed per direction and peak acceleration over the envelope's v_max and "
+                     "a_max, the largest (> 1: outside; docs/envelope.md); null for an external reference",
+              .label = "ref / envelope"},
+    m.reference_envelope_ratio);
   v(FieldSpec{.name = "sqrt_clamps", .unit = "1", .format = F::kCount, .doc = "ticks the plant clamped sqrt(Ps - sgn PL)"},
     m.sqrt_clamps);
   v(FieldSpec{.name = "gp_repairs", .unit = "1", .format = F::kCount, .doc = "ticks whose GP pair was repaired or rejected"},
     m.gp_repairs);
   v(FieldSpec{.name = "saturations", .unit = "1", .format = F::kCount, .doc = "ticks u was saturated at u_max_V"},
     m.saturations);
+  v(FieldSpec{.name = "saturated_share", .unit = "1", .doc = "share of the ticks u was saturated at u_max_V",
+              .label = "saturated",
+              .shown_unit = "%", .shown_scale = 100.0},
+    m.saturated_share);
   v(FieldSpec{.name = "diverged", .format = F::kFlag, .doc = "the run crossed a divergence bound"}, m.diverged);
   v(FieldSpec{.name = "diverged_time_s", .unit = "s", .doc = "time of the divergence; null unless diverged",
               .summarized = false},
@@ -90,6 +122,10 @@ void visit_metrics(M& m, Visitor&& v) {
     m.diverged_reason);
   v(FieldSpec{.name = "interrupted", .format = F::kFlag, .doc = "stopped by a signal; the metrics cover the ticks done"},
     m.interrupted);
+  v(FieldSpec{.name = "status", .format = F::kText,
+              .doc = "completed, completed with flags (inaccurate, chatters, saturates), diverged at t = ... s, or "
+                     "interrupted (docs/reliability.md)"},
+    m.status);
   v(FieldSpec{.name = "ticks", .unit = "1", .format = F::kCount, .doc = "controller ticks run"}, m.ticks);
   v(FieldSpec{.name = "wall_time_s", .unit = "s", .doc = "wall-clock time of the run"}, m.wall_time_s);
 }
@@ -103,21 +139,26 @@ double metric_number(const Metrics& m, const std::string& name);
 // Sums over the rows of one run, fed one tick at a time.
 class MetricsAccumulator final : public TickSink {
  public:
+  // second_half_from_s: where the steady state starts (half the planned duration); +inf: no steady state.
+  explicit MetricsAccumulator(double second_half_from_s = std::numeric_limits<double>::infinity())
+      : second_half_from_s_(second_half_from_s) {}
   void on_tick(const TickRecord& row) override;
   // The metrics of the rows seen so far, with how the run ended.
   Metrics finish(const RunStatus& status, const std::string& scenario, const std::string& controller) const;
 
  private:
   std::uint64_t rows_ = 0;
+  double second_half_from_s_;
   std::uint64_t late_ = 0;     // rows after t = 5 s
+  std::uint64_t steady_ = 0;   // rows at t >= second_half_from_s_
   std::uint64_t covered_ = 0;  // rows with |d_hat - d_true| <= 2 sigma_d
-  double sum_e2_ = 0.0, sum_e2_late_ = 0.0, sum_u2_ = 0.0, sum_dd2_ = 0.0;
+  double sum_e2_ = 0.0, sum_e2_late_ = 0.0, sum_e2_steady_ = 0.0, sum_u2_ = 0.0, sum_dd2_ = 0.0;
   double max_abs_e_ = 0.0, max_abs_u_ = 0.0, max_kappa_ = 0.0;
   double itae_ = 0.0, total_variation_u_ = 0.0;
-  double prev_t_ = 0.0, prev_u_ = 0.0;
+  double first_t_ = 0.0, prev_t_ = 0.0, prev_u_ = 0.0;
 };
 
-// The metrics of a run kept in memory.
+// The metrics of a run kept in memory; its second half starts at half its last tick's time.
 Metrics compute_metrics(const RunRecord& record, const std::string& scenario, const std::string& controller);
 
 // What a run folder records beside the metrics: the build and the --set overrides.

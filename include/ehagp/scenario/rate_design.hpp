@@ -15,7 +15,9 @@
 //   - the boundary layer keeps the sliding pole kappa/phi at
 //     omega_s = kSlidingGainFactor omega_h omega_o Tc ("bandwidth" rule): the
 //     incremental law is stable up to about twice that (measured at 500 Hz and
-//     1 kHz, docs/rates.md); the rule ignores 1/Tc (at 100 Hz omega_s is 10/Tc).
+//     1 kHz, docs/rates.md); the rule ignores 1/Tc (at 100 Hz omega_s is 10/Tc);
+//   - a rig's amplifier: u is saturated at the base's controller.u_max_V, or at
+//     kAssumedAmplifierLimitV = 10 V when the base sets none (envelope_check.hpp).
 
 #include <string>
 
@@ -62,7 +64,7 @@ double predicted_noise_tv_V_per_s(double bandwidth_rad_s, double period_s, doubl
 RateDesign design_for_rate(const ControllerParams& controller, double control_rate_hz, const SensorParams& sensor);
 
 // `base` with the rate, the sensor, the differentiator, the held-input prior and the
-// boundary layer of design_for_rate, named `name`. Everything else is kept.
+// boundary layer of design_for_rate, and the amplifier limit, named `name`. Everything else is kept.
 Scenario rate_aware_scenario(const Scenario& base, const std::string& name, double control_rate_hz,
                              const SensorParams& sensor);
 

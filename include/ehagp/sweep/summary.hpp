@@ -2,7 +2,8 @@
 // Statistics of a sweep from its runs.csv table: per controller, and per
 // controller and grid point, the mean, standard deviation, median and 5th/95th
 // percentiles of every metric over the runs that completed (status ok), and
-// the shares of diverged and failed runs. Percentiles interpolate linearly
+// the shares of diverged and failed runs, and how many completed runs were
+// flagged (run_status.hpp: inaccurate, chatters, saturates; from their metric columns). Percentiles interpolate linearly
 // between order statistics (numpy's default), so tools/ scripts agree.
 
 #include <string>
@@ -32,6 +33,8 @@ struct GroupSummary {
   std::size_t ok = 0;
   std::size_t diverged = 0;
   std::size_t failed = 0;
+  std::size_t flagged = 0;                      // ok runs with any run flag
+  std::vector<std::size_t> flag_counts;         // per flag, in mode_names(RunFlag) order
   std::vector<MetricStats> metrics;  // over the ok runs, in metric_columns() order
 };
 
@@ -40,6 +43,7 @@ struct SweepSummary {
   std::size_t ok = 0;
   std::size_t diverged = 0;
   std::size_t failed = 0;
+  std::size_t flagged = 0;
   std::vector<std::string> grid_axes;
   std::vector<std::string> random_axes;
   std::vector<GroupSummary> by_controller;
