@@ -87,6 +87,11 @@ int sweep(const SweepCliOptions& o) {
             << fixed(rate, 1) << " runs/s)";
   if (r.resumed > 0) std::cerr << "; " << r.resumed << " were already done";
   std::cerr << "; " << r.summary.diverged << " diverged, " << r.summary.failed << " failed (see the reason column)\n";
+  if (r.summary.flagged > 0) {
+    std::cerr << "warning: " << r.summary.flagged << " of " << r.summary.ok
+              << " completed runs are flagged inaccurate, chatters or saturates (the flagged column above; "
+                 "runs.csv's reason column names each run's flags)\n";
+  }
   if (r.interrupted) {
     std::cerr << "sweep: interrupted with " << r.resumed + r.ran << " of " << r.planned << " runs done; every finished run is in "
               << options.out_dir << "/runs.csv: rerun the same command to resume\n";

@@ -93,7 +93,7 @@ void bind_run(py::module_& m) {
           if (std::string w = envelope_warning(check_reference(scenario)); !w.empty()) warnings.push_back(std::move(w));
           const Metrics metrics =
               call_interruptible([&](const std::atomic<bool>* stop) { return stream_scenario(scenario, &recorder, stop); });
-          for (const std::string& w : run_warnings(metrics)) warnings.push_back(metrics.controller + ": " + w);
+          for (const std::string& w : run_warnings(metrics)) warnings.push_back(metrics.scenario + " / " + metrics.controller + ": " + w);
           return py::make_tuple(metrics_json(metrics), recorder.to_dict(), warnings);
         },
         py::arg("scenario"),

@@ -32,3 +32,7 @@ add_dependencies(cli_manners_test ehagp_cli)
 # Issue 17: ehagp plot (PNG size, folders of run and compare) and compare --controllers.
 ehagp_add_test(plot_test plot_test.cpp)
 add_dependencies(plot_test ehagp_cli)
+
+# Issue 22: runs that complete without doing their job are flagged (inaccurate, chatters, saturates).
+ehagp_add_test(honest_status_test honest_status_test.cpp)
+target_link_libraries(honest_status_test PRIVATE ehagp)

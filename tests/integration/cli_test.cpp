@@ -101,7 +101,7 @@ class CliTest : public ::testing::Test {
 // Parses the flat object {"k": number, ...} printed by `params --json`, keeping the order.
 std::vector<std::pair<std::string, std::string>> parse_flat_json(const std::string& text) {
   std::vector<std::pair<std::string, std::string>> out;
-  const std::regex pair_re("\"([A-Za-z0-9_]+)\"\\s*:\\s*([^,}\\s]+)");
+  const std::regex pair_re("\"([A-Za-z0-9_.]+)\"\\s*:\\s*([^,}\\s]+)");
   for (auto it = std::sregex_iterator(text.begin(), text.end(), pair_re); it != std::sregex_iterator(); ++it) {
     out.emplace_back((*it)[1].str(), (*it)[2].str());
   }
@@ -129,7 +129,10 @@ TEST_F(CliTest, ParamsJsonMatchesThePaper) {
     v[k] = std::strtod(val.c_str(), &end);
     EXPECT_EQ(*end, '\0') << k << " = " << val << " is not a plain number";
   }
-  EXPECT_EQ(keys, (std::vector<std::string>{"a0", "a1", "a2", "omega_h_hz", "b_at_rest_left", "b_at_rest_right"}));
+  EXPECT_EQ(keys, (std::vector<std::string>{"a0", "a1", "a2", "omega_h_hz", "b_at_rest_left", "b_at_rest_right",
+                                            "zeta_h", "u_max_V", "v_max_extend", "v_max_retract", "a_max",
+                                            "A_max_0.03hz", "A_max_0.1hz", "A_max_0.3hz", "A_max_1hz", "A_max_3hz",
+                                            "A_max_10hz"}));
 
   // The paper's section 5 parameters and eqs. (2a)-(2c), (3), computed here.
   const double Ps = 7e6, rho = 850, Cd = 0.6, w = 2.5e-2, Ap = 1.1e-3, Ctp = 2e-12, be = 700e6, Vt = 4.4e-4,
@@ -149,6 +152,11 @@ TEST_F(CliTest, ParamsJsonMatchesThePaper) {
     root -= f / df;
   }
   const double omega_h_hz = std::sqrt(a0 / -root) / (2 * std::numbers::pi);
+  // The pair s^2 + (a2 + r) s + a0 / (-r): its damping ratio (issue 22).
+  const double zeta_h = (a2 + root) / (2.0 * std::sqrt(a0 / -root));
+  // The envelope at the assumed 10 V (the paper sets no limit): no-load speed Cd w k (10 - |delta|) sqrt(Ps/rho) / Ap.
+  const double v_extend = Cd * w * kr * (10.0 - 0.9) * std::sqrt(Ps / rho) / Ap;
+  const double v_retract = Cd * w * kl * (10.0 - 1.1) * std::sqrt(Ps / rho) / Ap;
 
   const auto rel = [](double x) { return 1e-12 * std::abs(x); };
   EXPECT_NEAR(v["a0"], a0, rel(a0));
@@ -157,6 +165,13 @@ TEST_F(CliTest, ParamsJsonMatchesThePaper) {
   EXPECT_NEAR(v["omega_h_hz"], omega_h_hz, 1e-6 * omega_h_hz);
   EXPECT_NEAR(v["b_at_rest_left"], b_left, rel(b_left));
   EXPECT_NEAR(v["b_at_rest_right"], b_right, rel(b_right));
+  EXPECT_NEAR(v["zeta_h"], zeta_h, 1e-4 * zeta_h);
+  EXPECT_EQ(v["u_max_V"], 10.0);
+  EXPECT_NEAR(v["v_max_extend"], v_extend, rel(v_extend));
+  EXPECT_NEAR(v["v_max_retract"], v_retract, rel(v_retract));
+  EXPECT_NEAR(v["a_max"], Ps * Ap / M, rel(Ps * Ap / M));
+  EXPECT_NEAR(v["A_max_1hz"], v_retract / (2 * std::numbers::pi), rel(v_retract));
+  EXPECT_NEAR(v["A_max_0.03hz"], v_retract / (2 * std::numbers::pi * 0.03), rel(v_retract / 0.03));
   // The numbers quoted in issue 5.
   EXPECT_NEAR(v["b_at_rest_left"], 343.0, 0.5);
   EXPECT_NEAR(v["b_at_rest_right"], 419.3, 0.5);
@@ -272,6 +287,28 @@ TEST_F(CliTest, RunWritesLogAndMetrics) {
   }
   EXPECT_EQ(split(lines.back()).size(), header.size());
   EXPECT_NEAR(std::stod(split(lines.back())[0]), 90.0, 1e-9);
+}
+
+// Issue 22: the paper's reference is 2.1x outside the +-10 V envelope (said before the run), and
+// plain SMC's 71 mm steady-state error on its 0.4 m range is flagged (said after it, and recorded).
+TEST_F(CliTest, RunWarnsOfTheEnvelopeAndFlagsAnInaccurateRun) {
+  const CliResult r = run("run --scenario cobem2019-tuned --controller smc --out out/smc");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.err.find("warning: the reference is 2.11x outside the actuator's envelope at +-10 V"), std::string::npos)
+      << r.err;
+  EXPECT_NE(r.err.find("warning: cobem2019-tuned / smc: inaccurate: the steady-state RMS error"), std::string::npos)
+      << r.err;
+  EXPECT_LT(r.err.find("outside the actuator's envelope"), r.err.find("inaccurate:")) << "the envelope first";
+  EXPECT_NE(r.out.find("| completed, inaccurate |"), std::string::npos) << r.out;
+  const std::string json = slurp(work_ / "out" / "smc" / "metrics.json");
+  EXPECT_NE(json.find("\"status\": \"completed, inaccurate\""), std::string::npos) << json;
+  const std::smatch m = [&] {
+    std::smatch found;
+    std::regex_search(json, found, std::regex("\"reference_envelope_ratio\": ([0-9.e+-]+)"));
+    return found;
+  }();
+  ASSERT_EQ(m.size(), 2U) << json;
+  EXPECT_NEAR(std::stod(m[1].str()), 0.2 * 2 * std::numbers::pi / 30 / 0.0198244, 0.001);  // 41.9 / 19.8 mm/s
 }
 
 TEST_F(CliTest, DivergedRunExitsThreeAndKeepsItsFiles) {

@@ -1,7 +1,9 @@
 // Issue 13: the rate-aware design (docs/rates.md) tracks at 100 Hz, 500 Hz and
 // 1 kHz, with an ideal sensor and with 2 um quantization + 1 um noise. The bounds
 // are the issue's requirements with margin (measured values in docs/rates.md are
-// 2-3x below them), not copies of measured numbers.
+// 2-3x below them), not copies of measured numbers. The paper's cosine is 2.1x
+// outside the envelope of the scenarios' +-10 V amplifier (issue 22), so the
+// design is checked, as docs/rates.md measures it, without the limit.
 
 #include <gtest/gtest.h>
 
@@ -20,6 +22,7 @@ namespace {
 Metrics run(const std::string& scenario, const std::string& controller, const std::vector<std::string>& sets = {}) {
   Scenario s = builtin_scenario(scenario);
   select_controller(s, controller);
+  apply_overrides(s, {"controller.u_max_V=0"});
   apply_overrides(s, sets);
   return run_scenario(s).metrics;
 }
@@ -31,6 +34,7 @@ class RateScenarios : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(RateScenarios, GpTracksTenTimesBetterThanPlainSmcWithoutMoreControlVariation) {
   const Scenario s = builtin_scenario(GetParam());
+  EXPECT_EQ(s.controller.smc.u_max_V, 10.0);  // a rig's amplifier by default
   const Metrics gp = run(GetParam(), "smc-gp");
   const Metrics smc = run(GetParam(), "smc", kTunedPlainSmc);
   ASSERT_FALSE(gp.diverged) << gp.diverged_reason;
