@@ -30,5 +30,6 @@ void add_identify_command(CLI::App& app, Action& action);
 void add_schema_command(CLI::App& app, Action& action);
 void add_plot_command(CLI::App& app, Action& action);
 void add_tune_command(CLI::App& app, Action& action);
+void add_envelope_command(CLI::App& app, Action& action);
 
 }  // namespace ehagp::cli

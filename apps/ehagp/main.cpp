@@ -56,6 +56,7 @@ int run_command_line(int argc, char** argv) {
   add_simulate_command(app, action);
   add_identify_command(app, action);
   add_tune_command(app, action);
+  add_envelope_command(app, action);
   add_params_command(app, action);
   add_config_command(app, action);
   add_schema_command(app, action);

@@ -17,7 +17,7 @@ def test_a_saturated_run_warns_like_the_cli(cli, tmp_path):
     assert r.status == r.metrics["status"] == "completed, inaccurate, saturates"
     assert [str(w.message) for w in caught] == r.warnings
     assert "outside the actuator's envelope" in r.warnings[0]
-    assert r.metrics["reference_envelope_ratio"] > 2.0
+    assert r.metrics["reference_envelope_ratio"] > 1.5  # 20 s of the 30 s cosine: 36 mm/s retracting at t = 20 s
     p = cli("run", "--scenario", "cobem2019-1khz-noisy", "--controller", "smc-gp", "--set",
             "simulation.duration_s=20", "--out", tmp_path / "r")
     assert p.returncode == 0, p.stderr

@@ -1,5 +1,5 @@
 ehagp_add_piece(scenario
-  SOURCES scenario.cpp run_scenario.cpp metrics.cpp rate_design.cpp envelope_check.cpp run_status.cpp
+  SOURCES scenario.cpp run_scenario.cpp metrics.cpp rate_design.cpp envelope_check.cpp run_status.cpp envelope_grid.cpp
   DEPS ehagp_sim)
 # nlohmann-json is header-only and used in .cpp files only: its headers, not a link dependency
 # (the installed package needs no nlohmann-json).

@@ -16,5 +16,5 @@ ehagp_add_test(reference_tracking_test reference_tracking_test.cpp)
 target_link_libraries(reference_tracking_test PRIVATE ehagp_io)
 
 # Issue 22: the reference against the actuator's envelope; the run status vocabulary.
-ehagp_add_test(envelope_check_test envelope_check_test.cpp)
+ehagp_add_test(envelope_check_test envelope_check_test.cpp envelope_grid_test.cpp)
 target_link_libraries(envelope_check_test PRIVATE ehagp_scenario)
