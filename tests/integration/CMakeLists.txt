@@ -36,3 +36,8 @@ add_dependencies(plot_test ehagp_cli)
 # Issue 22: runs that complete without doing their job are flagged (inaccurate, chatters, saturates).
 ehagp_add_test(honest_status_test honest_status_test.cpp)
 target_link_libraries(honest_status_test PRIVATE ehagp)
+
+# Issue 22: ehagp envelope (the grid for each controller, envelope.csv/.md, the tracking Bode plot).
+ehagp_add_test(envelope_command_test envelope_command_test.cpp)
+add_dependencies(envelope_command_test ehagp_cli)
+target_link_libraries(envelope_command_test PRIVATE ehagp_sweep)
