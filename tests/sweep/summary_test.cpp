@@ -57,9 +57,32 @@ TEST(Summarize, GroupsByControllerAndGridPointOverCompletedRuns) {
   EXPECT_EQ(s.by_grid_point[2].grid[0].second, "20");
   EXPECT_EQ(s.by_grid_point[3].failed, 1U);
   const std::string md = summary_markdown(s);
-  EXPECT_NE(md.find("| smc | 2 | 50.0% | 0 | 1e+04 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| smc | 2 | 50.0% | 0 | 0 | 1e+04 |"), std::string::npos) << md;  // 0 flagged
   const std::string json = summary_json(s);
   EXPECT_NE(json.find("\"share_diverged\": 0.2"), std::string::npos) << json;
+}
+
+// Issue 22: the completed runs whose metric columns raise a run flag (run_status.hpp) are counted.
+TEST(Summarize, CountsTheFlaggedCompletedRuns) {
+  RunsTable t = table();
+  const auto set = [&](std::size_t row, const char* metric, const char* value) {
+    t.rows[row][t.column(metric)] = value;
+  };
+  set(0, "steady_error_share", "0.3");   // smc-gp, index 3: inaccurate
+  set(0, "saturated_share", "0.2");      // and saturates
+  set(1, "tv_u_V_per_s", "500");         // smc, index 0: chatters (bound 48)
+  set(1, "chatter_bound_V_per_s", "48");
+  set(2, "steady_error_share", "0.05");  // smc-gp, index 1: clean
+  set(3, "steady_error_share", "0.9");   // diverged: not counted
+  const SweepSummary s = summarize(t);
+  EXPECT_EQ(s.flagged, 2U);
+  EXPECT_EQ(s.by_controller[0].flagged, 1U);
+  EXPECT_EQ(s.by_controller[0].flag_counts, (std::vector<std::size_t>{0, 1, 0}));
+  EXPECT_EQ(s.by_controller[1].flag_counts, (std::vector<std::size_t>{1, 0, 1}));
+  const std::string md = summary_markdown(s);
+  EXPECT_NE(md.find("| smc-gp | 3 | 0.0% | 1 | 1 (1 inaccurate, 1 saturates) |"), std::string::npos) << md;
+  const std::string json = summary_json(s);
+  EXPECT_NE(json.find("\"flags\": {\n        \"inaccurate\": 1,\n        \"chatters\": 0,\n        \"saturates\": 1"), std::string::npos) << json;
 }
 
 }  // namespace
