@@ -21,7 +21,7 @@ struct ParamsOptions {
 int params(const ParamsOptions& o) {
   const Scenario s = o.scenario.resolve();
   const DerivedQuantities q = derived_quantities(s.plant, amplifier_limit_V(s.controller));
-  const bool assumed = !(s.controller.smc.u_max_V > 0.0);
+  const bool assumed = amplifier_limit_assumed(s.controller);
   if (o.json) {
     nlohmann::ordered_json j;  // a non-finite number is written as null
     nlohmann::ordered_json units;

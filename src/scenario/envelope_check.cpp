@@ -15,40 +15,43 @@ double share(double demand, double limit) {
   return limit > 0.0 ? demand / limit : std::numeric_limits<double>::infinity();
 }
 
-ReferenceDemand sample_demand(const Scenario& s) {
-  const Trajectory reference(s.trajectory);
-  const double tc = s.simulation.control_period_s();
-  const std::size_t ticks = s.simulation.tick_count();
-  ReferenceDemand d;
-  double sum_abs_acceleration = 0.0;
-  for (std::size_t k = 0; k < ticks; ++k) {
-    const ReferenceSample r = reference(static_cast<double>(k) * tc);
-    d.peak_speed_extend_m_s = std::max(d.peak_speed_extend_m_s, r.velocity);
-    d.peak_speed_retract_m_s = std::max(d.peak_speed_retract_m_s, -r.velocity);
-    d.peak_abs_acceleration_m_s2 = std::max(d.peak_abs_acceleration_m_s2, std::abs(r.acceleration));
-    sum_abs_acceleration += std::abs(r.acceleration);
-  }
-  if (ticks > 0) d.mean_abs_acceleration_m_s2 = sum_abs_acceleration / static_cast<double>(ticks);
-  return d;
-}
-
 }  // namespace
 
+bool amplifier_limit_assumed(const ControllerParams& controller) noexcept { return !(controller.smc.u_max_V > 0.0); }
+
 double amplifier_limit_V(const ControllerParams& controller) noexcept {
-  return controller.smc.u_max_V > 0.0 ? controller.smc.u_max_V : kAssumedAmplifierLimitV;
+  return amplifier_limit_assumed(controller) ? kAssumedAmplifierLimitV : controller.smc.u_max_V;
+}
+
+Envelope scenario_envelope(const Scenario& scenario) {
+  return actuator_envelope(scenario.plant, amplifier_limit_V(scenario.controller));
 }
 
 EnvelopeCheck check_reference(const Scenario& scenario) {
   scenario.validate();
+  ReferenceDemand demand;
+  const double tc = scenario.simulation.control_period_s();
+  const std::uint64_t ticks = std::min<std::uint64_t>(scenario.simulation.tick_count(), kEnvelopeCheckTicks);
+  if (scenario.trajectory.kind != TrajectoryKind::kExternal) {
+    const Trajectory reference(scenario.trajectory);
+    for (std::uint64_t k = 0; k < ticks; ++k) demand.add(reference(static_cast<double>(k) * tc));
+  }
+  const double span = demand.samples > 0 ? static_cast<double>(demand.samples - 1) * tc : 0.0;
+  return compare_to_envelope(scenario_envelope(scenario), amplifier_limit_assumed(scenario.controller), demand, span);
+}
+
+EnvelopeCheck compare_to_envelope(const Envelope& e, bool limit_assumed, const ReferenceDemand& demand,
+                                  double checked_s) {
   EnvelopeCheck c;
-  c.limit_assumed = !(scenario.controller.smc.u_max_V > 0.0);
-  c.envelope = actuator_envelope(scenario.plant, amplifier_limit_V(scenario.controller));
-  c.known = scenario.trajectory.kind != TrajectoryKind::kExternal;
+  c.envelope = e;
+  c.limit_assumed = limit_assumed;
+  c.known = demand.samples > 0;
+  c.checked_s = checked_s;
+  c.demand = demand;
   if (!c.known) {
     c.ratio = std::numeric_limits<double>::quiet_NaN();
     return c;
   }
-  c.demand = sample_demand(scenario);
   c.speed_ratio_extend = share(c.demand.peak_speed_extend_m_s, c.envelope.v_max_extend_m_s);
   c.speed_ratio_retract = share(c.demand.peak_speed_retract_m_s, c.envelope.v_max_retract_m_s);
   c.acceleration_ratio = share(c.demand.peak_abs_acceleration_m_s2, c.envelope.a_max_m_s2);
@@ -70,7 +73,8 @@ std::string envelope_warning(const EnvelopeCheck& c) {
                                 " m/s^2 > a_max " + significant(c.envelope.a_max_m_s2, 3) + " m/s^2");
   return "the reference is " + significant(c.ratio, 3) + "x outside the actuator's envelope at +-" +
          significant(c.envelope.u_max_V, 3) + " V" +
-         (c.limit_assumed ? " (controller.u_max_V = 0: no limit set, a real amplifier's assumed)" : "") + ": " + parts;
+         (c.limit_assumed ? " (controller.u_max_V = 0: no limit set, a real amplifier's assumed)" : "") + ": " + parts +
+         (c.demand.samples >= kEnvelopeCheckTicks ? " (in the first " + significant(c.checked_s, 4) + " s checked)" : "");
 }
 
 }  // namespace ehagp

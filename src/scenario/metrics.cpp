@@ -42,6 +42,7 @@ void MetricsAccumulator::on_tick(const TickRecord& r) {
     ++steady_;
   }
   if (rows_ == 0) first_t_ = r.t;
+  demand_.add(r.control.ref);
   if (rows_ > 0) {
     itae_ += r.t * std::abs(e) * (r.t - prev_t_);
     total_variation_u_ += std::abs(u - prev_u_);

@@ -16,7 +16,6 @@ struct Outcome {
 Outcome run_into(const Scenario& scenario, TickSink* rows, const std::atomic<bool>* stop) {
   const EhaPlant plant(scenario.plant);
   SimulatedController controller(scenario.controller, scenario.trajectory, scenario.simulation.control_period_s());
-  const EnvelopeCheck envelope = check_reference(scenario);
   MetricsAccumulator sums(0.5 * scenario.simulation.duration_s);
   const double range = scenario.trajectory.range_m();
   Outcome out;
@@ -27,7 +26,13 @@ Outcome run_into(const Scenario& scenario, TickSink* rows, const std::atomic<boo
     out.status = run_closed_loop(plant, scenario.simulation, scenario.sensor, controller, sums, stop, range);
   }
   out.metrics = sums.finish(out.status, scenario.name, controller_name(scenario));
-  judge_run(out.metrics, envelope, range);
+  const double span = out.metrics.ticks > 1
+                          ? static_cast<double>(out.metrics.ticks - 1) * scenario.simulation.control_period_s()
+                          : 0.0;
+  judge_run(out.metrics,
+            compare_to_envelope(scenario_envelope(scenario), amplifier_limit_assumed(scenario.controller),
+                                sums.demand(), span),
+            range);
   return out;
 }
 

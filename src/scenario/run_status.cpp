@@ -68,7 +68,7 @@ double chatter_bound_V_per_s(const EnvelopeCheck& c) {
   if (!c.known) return kChatterFloorVPerS;
   const double v = std::min(c.envelope.v_max_extend_m_s, c.envelope.v_max_retract_m_s);
   if (!(v > 0.0)) return std::numeric_limits<double>::infinity();  // the amplifier cannot move the piston
-  return kChatterFloorVPerS + kChatterPerFeedForward * c.envelope.u_max_V / v * c.demand.mean_abs_acceleration_m_s2;
+  return kChatterFloorVPerS + kChatterPerFeedForward * c.envelope.u_max_V / v * c.demand.mean_abs_acceleration_m_s2();
 }
 
 void judge_run(Metrics& m, const EnvelopeCheck& check, double range_m) {

@@ -28,7 +28,7 @@ TEST(EnvelopeCheck, ThePapersCosineIsTwoPointOneTimesOutside) {
   EXPECT_NEAR(c.demand.peak_speed_extend_m_s, 0.2 * w, 1e-6);
   EXPECT_NEAR(c.demand.peak_speed_retract_m_s, 0.2 * w, 1e-6);
   EXPECT_NEAR(c.demand.peak_abs_acceleration_m_s2, 0.2 * w * w, 1e-8);
-  EXPECT_NEAR(c.demand.mean_abs_acceleration_m_s2, 0.2 * w * w * 2.0 / std::numbers::pi, 1e-5);  // 3 periods
+  EXPECT_NEAR(c.demand.mean_abs_acceleration_m_s2(), 0.2 * w * w * 2.0 / std::numbers::pi, 1e-5);  // 3 periods
   EXPECT_NEAR(c.speed_ratio_retract, 0.2 * w / kVRetract, 1e-4);
   EXPECT_NEAR(c.speed_ratio_extend, 0.2 * w / kVExtend, 1e-4);
   EXPECT_NEAR(c.ratio, 2.11, 0.01);  // issue 22: "2.1x outside"

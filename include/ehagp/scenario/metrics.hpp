@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "ehagp/common/field_spec.hpp"
+#include "ehagp/scenario/reference_demand.hpp"
 
 #include "ehagp/sim/run_record.hpp"
 #include "ehagp/sim/tick_sink.hpp"
@@ -145,6 +146,8 @@ class MetricsAccumulator final : public TickSink {
   void on_tick(const TickRecord& row) override;
   // The metrics of the rows seen so far, with how the run ended.
   Metrics finish(const RunStatus& status, const std::string& scenario, const std::string& controller) const;
+  // What the rows' reference x_d asked of the actuator.
+  const ReferenceDemand& demand() const noexcept { return demand_; }
 
  private:
   std::uint64_t rows_ = 0;
@@ -156,6 +159,7 @@ class MetricsAccumulator final : public TickSink {
   double max_abs_e_ = 0.0, max_abs_u_ = 0.0, max_kappa_ = 0.0;
   double itae_ = 0.0, total_variation_u_ = 0.0;
   double first_t_ = 0.0, prev_t_ = 0.0, prev_u_ = 0.0;
+  ReferenceDemand demand_;
 };
 
 // The metrics of a run kept in memory; its second half starts at half its last tick's time.
