@@ -19,6 +19,7 @@
 #include "ehagp/tune/plain_gain.hpp"
 #include "ehagp/tune/plant_file.hpp"
 #include "ehagp/tune/search.hpp"
+#include "experiment.hpp"
 #include "interrupt.hpp"
 #include "tune_report.hpp"
 #include "progress_throttle.hpp"
@@ -101,6 +102,7 @@ int tune(const TuneOptions& o) {
   search.set.seed = o.seed;
   search.set.jobs = o.jobs;
   search.set.work_dir = fs::path(o.out).replace_extension("").string() + "_runs";
+  warn_outside_envelope(first, std::cerr);  // the identified plant at the first guess's amplifier limit
   std::cerr << "tune: " << o.candidates << " candidates at most, " << o.draws << " mismatch draws each, work in "
             << search.set.work_dir << "\n";
   ProgressThrottle throttle(std::chrono::seconds(1));
