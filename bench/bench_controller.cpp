@@ -1,5 +1,5 @@
 // Controller tick latency (median and 99.9th percentile over a 90 s run's
-// ticks; SMC+GP with GP windows N = 10, 20, 50, 100) and the wall time of whole
+// ticks; every controller kind, SMC+GP with GP windows N = 10, 20, 50, 100) and the wall time of whole
 // closed-loop runs of cobem2019-tuned (its window, N = 10).
 // Run: build/release/bin/bench_controller --benchmark_repetitions=3
 
@@ -62,6 +62,9 @@ BENCHMARK_CAPTURE(BM_ControllerTick, smc_gp_N10, "smc-gp", 10)->Unit(benchmark::
 BENCHMARK_CAPTURE(BM_ControllerTick, smc_gp_N20, "smc-gp", 20)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_ControllerTick, smc_gp_N50, "smc-gp", 50)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_ControllerTick, smc_gp_N100, "smc-gp", 100)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_ControllerTick, smc_oracle, "smc-oracle", 0)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_ControllerTick, p_ff, "p-ff", 0)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_ControllerTick, pid_ff, "pid-ff", 0)->Unit(benchmark::kMillisecond);
 
 // One full 90 s closed-loop run (9001 ticks, 45 000 RK4 steps) with metrics.
 void BM_ClosedLoopRun(benchmark::State& state, const char* controller) {

@@ -122,7 +122,7 @@ int main(int argc, char** argv) {
   for (const std::size_t window : {std::size_t{0}, std::size_t{10}, std::size_t{20}, std::size_t{50}, std::size_t{100}}) {
     ehagp::ControllerParams p;  // the defaults a rig gets
     if (window == 0) {
-      p.compensator = ehagp::CompensatorKind::kNone;
+      p.kind = "smc";
     } else {
       p.gp.window = window;
     }

@@ -112,7 +112,7 @@ Options parse(int argc, char** argv) {
 // The library's defaults are the cobem2019-tuned controller (controller.hpp).
 ehagp::ControllerParams controller_params(const std::string& name, double u_max_V) {
   ehagp::ControllerParams p;
-  if (name == "smc") p.compensator = ehagp::CompensatorKind::kNone;
+  p.kind = name;
   p.smc.u_max_V = u_max_V;
   return p;
 }

@@ -3,7 +3,7 @@
 
 Usage: /usr/bin/python3 tools/plot_figures.py DIR... [--out OUTDIR] [--zoom T0]
 
-Each DIR holds <controller>/log.csv and <controller>/metrics.json for any of smc, smc-gp and smc-oracle. Writes into
+Each DIR holds <controller>/log.csv and <controller>/metrics.json for any of the controller kinds (ehagp schema --json). Writes into
 OUTDIR (default DIR; --out only with one DIR), each as .png and .pdf:
   fig2a_tracking     true position x of each controller, and the reference xd on top (dashed), vs t
   fig2b_control      control voltage u of each controller vs t
@@ -22,13 +22,8 @@ import sys
 import figure_setup  # noqa: I100  (first: exits 3 without matplotlib)
 from figure_setup import plt, save, set_ylim
 import numpy as np
-from run_logs import LABELS, RunError, diverged, load_run, readable
+from run_logs import RunError, controller_kinds, diverged, kind_style, load_run, readable
 
-STYLES = {  # controller: line style; the oracle is a comparison bound, not in the paper
-    "smc": dict(color="C0", lw=1.0),
-    "smc-gp": dict(color="C3", lw=1.0),
-    "smc-oracle": dict(color="0.45", lw=0.9, ls="--"),
-}
 COLUMNS = ("t", "x", "xd", "u", "e", "d_true", "d_hat", "sigma_d")  # the log columns drawn (log.schema.json)
 REFERENCE = dict(color="k", lw=0.9, ls=(0, (4, 2)), zorder=5)  # dashed, on top of the runs that track it
 WIDTH = 3.5  # in, one paper column
@@ -39,10 +34,10 @@ VISIBLE = 0.01  # a band narrower than this share of its panel's height cannot b
 def load(folder):
     """Runs in a compare folder, in compare's order: dicts with name, label, style, log, metrics (run_logs)."""
     runs = []
-    for name in LABELS:
+    for name in controller_kinds():
         if (folder / name / "log.csv").is_file():
             run = load_run(folder / name, COLUMNS)
-            run["style"] = STYLES[name]
+            run["style"] = kind_style(name)
             runs.append(run)
     return runs
 
@@ -186,19 +181,20 @@ def draw(folder, out, zoom):
     """The figures of one compare folder into out; 2 when it holds no run."""
     runs = load(folder)
     if not runs:
-        print(f"plot_figures: no {{{','.join(LABELS)}}}/log.csv in {folder}", file=sys.stderr)
+        print(f"plot_figures: no {{{','.join(controller_kinds())}}}/log.csv in {folder}", file=sys.stderr)
         return 2
     out.mkdir(parents=True, exist_ok=True)
     fig2a_tracking(runs, out)
     fig2b_control(runs, out)
     fig3a_error(runs, out)
     written = ["fig2a_tracking", "fig2b_control", "fig3a_error"]
-    gp = [r for r in runs if r["name"] == "smc-gp"]
+    # Fig. 3b is the learned compensator's: the first run whose sigma_d is positive somewhere (a GP).
+    gp = [r for r in runs if np.nanmax(r["log"]["sigma_d"], initial=0.0) > 0.0]
     if gp:
         fig3b_disturbance(gp[0], out, zoom)
         written.append("fig3b_disturbance")
     else:
-        print(f"plot_figures: no smc-gp/log.csv in {folder}; fig3b_disturbance not drawn", file=sys.stderr)
+        print(f"plot_figures: no run with a GP (sigma_d > 0) in {folder}; fig3b_disturbance not drawn", file=sys.stderr)
     print(f"plot_figures: wrote {', '.join(written)} (.png, .pdf) to {out}", file=sys.stderr)
     return 0
 

@@ -4,7 +4,7 @@
 Usage: /usr/bin/python3 tools/plot_runs.py DIR... --out FILE.png|FILE.pdf [--labels A,B,...] [--columns x,u,...]
        [--stacked]
 
-A DIR holding log.csv is one run; a DIR holding <controller>/log.csv (smc, smc-gp, smc-oracle) is a compare folder,
+A DIR holding log.csv is one run; a DIR holding <controller>/log.csv (one per controller kind) is a compare folder,
 each controller a run. --columns names log.csv columns (its log.schema.json), one panel each, against t; the default
 is the paper's four panels: x (with the reference xd dashed on top), u, e and d_hat (with each run's true d_true
 faint). Each panel's y-label is the column, its unit from the schema (m shown as mm) and its meaning. Overlaid

@@ -27,12 +27,11 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 import record_schema  # noqa: E402  (tools/record_schema.py: `ehagp schema --json`)
+from run_logs import kind_label, kind_style  # noqa: E402  (the controller-kind table)
 
 METRICS = {}  # name -> field of the metrics schema, filled in main()
 SCENARIO_DOCS = {}  # section.key -> doc of the scenario field (`ehagp config --dump`), filled in main()
 
-LABELS = {"smc": "SMC", "smc-gp": "SMC+GPR", "smc-oracle": "SMC+oracle"}
-COLORS = {"smc": "C0", "smc-gp": "C3", "smc-oracle": "0.5"}
 plt.rcParams.update({"font.size": 8, "axes.labelsize": 8, "legend.fontsize": 7, "xtick.labelsize": 7,
                      "ytick.labelsize": 7, "axes.linewidth": 0.6})
 
@@ -122,10 +121,10 @@ def box_plot(rows, grid, metric, out):
             ax.boxplot([d for _, d in shown], positions=[gi for gi, _ in shown], widths=0.55, patch_artist=True,
                        showfliers=True, flierprops=dict(markersize=2, markeredgewidth=0.5),
                        medianprops=dict(color="k", lw=1.0), whiskerprops=dict(lw=0.7), capprops=dict(lw=0.7),
-                       boxprops=dict(facecolor=COLORS.get(c, "C2"), alpha=0.6, lw=0.6))
+                       boxprops=dict(facecolor=kind_style(c)["color"], alpha=0.6, lw=0.6))
         if use_log(data):
             ax.set_yscale("log")
-        ax.set_ylabel(f"{LABELS.get(c, c)}\n{label}", fontsize=7)
+        ax.set_ylabel(f"{kind_label(c)}\n{label}", fontsize=7)
         ax.grid(axis="y", lw=0.3, alpha=0.5)
     bottom = axes[-1, 0]
     bottom.set_xlim(-0.6, len(groups) - 0.4)
@@ -176,7 +175,7 @@ def heat_maps(rows, grid, metric, out):
         ax.set_yticklabels(y_ticks)
         ax.set_xlabel(x_label)
         ax.set_ylabel(y_label)
-        ax.set_title(f"{LABELS.get(c, c)}: median {label}", fontsize=8)
+        ax.set_title(f"{kind_label(c)}: median {label}", fontsize=8)
         fig.colorbar(im, ax=ax, fraction=0.05)
         fig.tight_layout()
         path = out / f"heatmap_{metric}_{c}.png"

@@ -2,6 +2,7 @@
 figure scripts: each run's log columns (read with numpy.loadtxt and usecols, only the columns drawn), its metrics.json,
 its log.schema.json and a label.
 """
+import functools
 import json
 import pathlib
 
@@ -9,7 +10,25 @@ import numpy as np
 
 import record_schema  # tools/record_schema.py: the log.schema.json beside each log.csv
 
-LABELS = {"smc": "SMC", "smc-gp": "SMC+GPR", "smc-oracle": "SMC+oracle"}  # controller: label, in compare's order
+
+@functools.lru_cache(maxsize=None)
+def controller_kinds():
+    """name -> {label, color, description, reads, simulator_only}: the controller-kind table of the program
+    (`ehagp schema --json`), in its order (compare's)."""
+    return {k["name"]: k for k in record_schema.load()["controllers"]}
+
+
+def kind_label(name):
+    kind = controller_kinds().get(name)
+    return kind["label"] if kind else name
+
+
+def kind_style(name):
+    """The line style of a kind in every figure: its table color; a simulator-only bound (the oracle) dashed."""
+    kind = controller_kinds().get(name)
+    if kind is None:
+        return dict(color="k", lw=1.0)
+    return dict(color=kind["color"], lw=0.9, ls="--") if kind["simulator_only"] else dict(color=kind["color"], lw=1.0)
 
 
 class RunError(Exception):
@@ -51,7 +70,7 @@ def load_run(folder, columns, label=None):
     metrics_file = folder / "metrics.json"
     metrics = json.loads(metrics_file.read_text()) if metrics_file.is_file() else {}
     name = metrics.get("controller") or folder.name
-    label = label or LABELS.get(name, name)
+    label = label or kind_label(name)
     if metrics.get("diverged"):
         label += f"\n(diverged at t = {metrics['diverged_time_s']:.2f} s)"
     return dict(folder=folder, name=name, label=label, log=read_columns(csv, columns),
@@ -64,8 +83,8 @@ def run_folders(folder):
     folder = pathlib.Path(folder)
     if (folder / "log.csv").is_file():
         return [folder]
-    found = [folder / c for c in LABELS if (folder / c / "log.csv").is_file()]
+    found = [folder / c for c in controller_kinds() if (folder / c / "log.csv").is_file()]
     if not found:
-        raise RunError(f"{folder}: no log.csv and no {{{','.join(LABELS)}}}/log.csv: give the folder of `ehagp run` "
+        raise RunError(f"{folder}: no log.csv and no {{{','.join(controller_kinds())}}}/log.csv: give the folder of `ehagp run` "
                        "or `ehagp compare`")
     return found

@@ -23,13 +23,24 @@ struct ReproduceOptions {
   bool no_figures = false;
 };
 
-// The run of the controller with that compensator (Metrics::controller holds its name in controller_table()).
-const Metrics& find(const std::vector<Metrics>& runs, CompensatorKind compensator) {
-  const std::string_view name = name_in(controller_table(), compensator);
-  for (const Metrics& m : runs) {
-    if (m.controller == name) return m;
+// The paper's comparison: the sliding-mode kinds of the controller table (smc, smc-gp, smc-oracle).
+std::vector<std::string> paper_kinds() {
+  std::vector<std::string> out;
+  for (const ControllerKind& k : controller_kinds()) {
+    if (k.sliding_mode) out.emplace_back(k.name);
   }
-  throw std::logic_error("no run of controller " + std::string(name));
+  return out;
+}
+
+// The run of the sliding-mode kind with that compensator (Metrics::controller holds the kind's name).
+const Metrics& find(const std::vector<Metrics>& runs, CompensatorKind compensator) {
+  for (const ControllerKind& k : controller_kinds()) {
+    if (!k.sliding_mode || k.compensator != compensator) continue;
+    for (const Metrics& m : runs) {
+      if (m.controller == k.name) return m;
+    }
+  }
+  throw std::logic_error("no run of the sliding-mode kind with compensator " + std::string(mode_name(compensator)));
 }
 
 // The value text of a dumped line "key = value   # doc".
@@ -136,7 +147,7 @@ int reproduce(const ReproduceOptions& o) {
   std::vector<std::string> dirs;
   for (const Scenario* s : {&literal, &tuned}) {
     dirs.push_back((fs::path(o.out) / s->name).string());
-    CompareResult r = compare_to_dir(*s, dirs.back(), stop, false, std::cerr);
+    CompareResult r = compare_to_dir(*s, dirs.back(), stop, false, std::cerr, {}, paper_kinds());
     (s == &literal ? literal_runs : tuned_runs) = r.runs;
     all.insert(all.end(), r.runs.begin(), r.runs.end());
   }

@@ -39,6 +39,13 @@ int exit_code(const std::vector<Metrics>& runs) {
   return kExitOk;
 }
 
+// "smc, smc-gp, ...": the kinds of the controller table.
+std::string kind_names() {
+  const std::vector<std::string> names = controller_names();
+  const std::vector<std::string_view> views(names.begin(), names.end());
+  return join_names(views);
+}
+
 // out is the folder of the run, or with per_controller the parent of one folder per controller.
 void report_stops(const std::vector<Metrics>& runs, const std::string& out, bool per_controller) {
   for (const Metrics& m : runs) {
@@ -56,9 +63,9 @@ int run(const RunOptions& o) {
   Scenario s = o.scenario.resolve();
   if (!o.controller.empty()) {
     try {
-      s.controller.compensator = parse_named(controller_table(), "--controller", o.controller);
+      select_controller(s, o.controller);
     } catch (const FieldError& e) {
-      throw ConfigError(e.what());
+      throw ConfigError(std::string("--controller: ") + e.what());
     }
   }
   s.validate();
@@ -74,7 +81,7 @@ int run(const RunOptions& o) {
 int compare(const CompareOptions& o) {
   const Scenario s = o.scenario.resolve();
   s.validate();
-  const std::size_t runs = o.controllers.empty() ? controller_names().size() : o.controllers.size();
+  const std::size_t runs = o.controllers.empty() ? default_compare_kinds().size() : o.controllers.size();
   check_output_size(static_cast<double>(runs * s.simulation.tick_count()), kLogRowBytes, o.force,
                     o.out + "/<controller>/log.csv");
   const auto& stop = install_interrupt_handler();
@@ -95,7 +102,7 @@ void add_run_command(CLI::App& app, Action& action) {
   auto opts = std::make_shared<RunOptions>();
   CLI::App* cmd = app.add_subcommand("run", "one closed-loop run: DIR/log.csv and DIR/metrics.json");
   opts->scenario.add_to(*cmd, "cobem2019-tuned");
-  cmd->add_option("--controller", opts->controller, "one of " + join_names(names_in(controller_table())) + " (default: the scenario's)");
+  cmd->add_option("--controller", opts->controller, "one of " + kind_names() + " (default: the scenario's)");
   cmd->add_option("--out", opts->out, "output folder")->capture_default_str();
   add_force_flag(*cmd, opts->force);
   cmd->callback([opts, &action] { action = [opts] { return run(*opts); }; });
@@ -103,12 +110,13 @@ void add_run_command(CLI::App& app, Action& action) {
 
 void add_compare_command(CLI::App& app, Action& action) {
   auto opts = std::make_shared<CompareOptions>();
-  CLI::App* cmd = app.add_subcommand("compare", "smc, smc-gp and smc-oracle (or --controllers) side by side, with the paper's figures");
+  CLI::App* cmd = app.add_subcommand("compare", "the controller kinds (or --controllers) side by side, with the paper's figures");
   opts->scenario.add_to(*cmd, "cobem2019-tuned");
   cmd->add_option("--out", opts->out, "output folder: DIR/<controller>/{log.csv,metrics.json}, figures")
       ->capture_default_str();
   cmd->add_option("--controllers", opts->controllers,
-                  "comma-separated, of " + join_names(names_in(controller_table())) + " (default: all of them)")
+                  "comma-separated, of " + kind_names() + " (default: " + join_names(default_compare_kinds()) +
+                      "; the simulator-only oracle on request)")
       ->delimiter(',');
   cmd->add_flag("--no-figures", opts->no_figures, "skip the figures");
   add_force_flag(*cmd, opts->force);

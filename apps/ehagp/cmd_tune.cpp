@@ -35,6 +35,7 @@ constexpr double kPlainTvGrowth = 2.0;
 
 struct TuneOptions {
   std::string plant;
+  std::string controller = "smc-gp";
   std::string base = "cobem2019";
   std::vector<std::string> sets;
   std::string out;
@@ -54,6 +55,17 @@ void check(const TuneOptions& o) {
     fail("--draws = " + std::to_string(o.draws) + " is not allowed: it must be in [1, " + std::to_string(kMaxDraws) + "]");
   }
   if (o.candidates < 1) fail("--candidates = 0 is not allowed: at least 1 (the first guess)");
+  // A kind a rig can run that has knobs: one with the GP (plain SMC's kappa comes with it) or a servo loop.
+  const auto tunable = [](const ControllerKind& k) {
+    return !k.simulator_only && (k.servo != nullptr || k.compensator == CompensatorKind::kGp);
+  };
+  if (!tunable(controller_kind(o.controller))) {  // (an unknown name: FieldError naming the kinds)
+    std::string names;
+    for (const ControllerKind& k : controller_kinds()) {
+      if (tunable(k)) names += (names.empty() ? "" : ", ") + std::string(k.name);
+    }
+    fail("--controller " + o.controller + " is not allowed: tune designs a kind a rig can run that has knobs: " + names);
+  }
   if (fs::path(o.out).extension() != ".toml") {
     fail("--out " + o.out + " is not allowed: the scenario file must end in .toml (its report and figure go beside it)");
   }
@@ -91,6 +103,9 @@ int tune(const TuneOptions& o) {
   }
   apply_overrides(base, o.sets);
   Scenario first = first_guess(base, plant, o.target);
+  select_controller(first, o.controller);  // the search tunes this kind's knobs (knobs.hpp)
+  const ControllerKind& kind = controller_kind(o.controller);
+  const std::string label(kind.label);
   first.description = "ehagp tune of " + o.plant + " at " + shortest_double(o.target.control_rate_hz) +
                       " Hz from " + o.base + " (docs/tune.md)";
 
@@ -120,22 +135,28 @@ int tune(const TuneOptions& o) {
   Scenario tuned = apply_knobs(first, result.best);
   MismatchSet nominal = search.set;
   nominal.draws = 0;
-  const CandidateCost tuned_nominal = evaluate_candidate(tuned, "smc-gp", nominal, &stop);
-  const PlainGain plain =
-      choose_plain_kappa(tuned, search.set, kPlainTvGrowth * tuned_nominal.mean_tv_V, &stop);
-  if (plain.kappa > 0.0) tuned.controller.smc.kappa = plain.kappa;
+  const CandidateCost tuned_nominal = evaluate_candidate(tuned, o.controller, nominal, &stop);
+  // The GP's kind also fixes plain SMC's kappa (the same file runs --controller smc).
+  const bool with_plain = kind.compensator == CompensatorKind::kGp;
+  if (with_plain) {
+    const PlainGain plain = choose_plain_kappa(tuned, search.set, kPlainTvGrowth * tuned_nominal.mean_tv_V, &stop);
+    if (plain.kappa > 0.0) tuned.controller.smc.kappa = plain.kappa;
+  }
   TuneSummary summary;
   summary.command = o.command;
   summary.plant_path = o.plant;
   summary.control_rate_hz = o.target.control_rate_hz;
   summary.draws = o.draws;
   summary.first_design = first_design_text(first, plant, o.target);
-  summary.rows.push_back({"first guess, SMC+GP", evaluate_candidate(first, "smc-gp", nominal, &stop),
+  summary.controller = o.controller;
+  summary.rows.push_back({"first guess, " + label, evaluate_candidate(first, o.controller, nominal, &stop),
                           result.trials[0].cost});
-  summary.rows.push_back({"tuned, SMC+GP", tuned_nominal, result.trials[result.best_trial].cost});
-  summary.rows.push_back({"tuned, plain SMC (kappa " + shortest_double(tuned.controller.smc.kappa) + ")",
-                          evaluate_candidate(tuned, "smc", nominal, &stop),
-                          evaluate_candidate(tuned, "smc", search.set, &stop)});
+  summary.rows.push_back({"tuned, " + label, tuned_nominal, result.trials[result.best_trial].cost});
+  if (with_plain) {
+    summary.rows.push_back({"tuned, plain SMC (kappa " + shortest_double(tuned.controller.smc.kappa) + ")",
+                            evaluate_candidate(tuned, "smc", nominal, &stop),
+                            evaluate_candidate(tuned, "smc", search.set, &stop)});
+  }
   if (stop.load()) return kExitInterrupted;
   summary.search = result;
   summary.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -159,6 +180,9 @@ void add_tune_command(CLI::App& app, Action& action) {
   CLI::App* cmd = app.add_subcommand("tune", "design the controller for an identified plant, a rate and a sensor");
   cmd->add_option("--plant", opts->plant, "plant file written by `ehagp identify` ([plant] + [identified])")->required();
   cmd->add_option("--rate", opts->target.control_rate_hz, "control rate, Hz")->required();
+  cmd->add_option("--controller", opts->controller,
+                  "the kind to tune: the GP's or a servo loop (docs/baselines.md)")
+      ->capture_default_str();
   cmd->add_option("--sensor-quantization", opts->target.sensor.quantization_m, "position resolution of the sensor, m")
       ->capture_default_str();
   cmd->add_option("--sensor-noise", opts->target.sensor.noise_std_m, "std of the sensor's Gaussian noise, m")

@@ -39,15 +39,18 @@ CompareResult compare_to_dir(const Scenario& scenario, const std::string& dir, c
   scenario.validate();
   for (auto it = controllers.begin(); it != controllers.end(); ++it) {
     try {
-      parse_named(controller_table(), "--controllers", *it);
+      controller_kind(*it);
     } catch (const FieldError& e) {
-      throw ConfigError(e.what());
+      throw ConfigError(std::string("--controllers: ") + e.what());
     }
     if (std::find(controllers.begin(), it, *it) != it) {
       throw ConfigError("--controllers: \"" + *it + "\" is named twice: name each controller once");
     }
   }
-  const std::vector<std::string>& chosen = controllers.empty() ? controller_names() : controllers;
+  std::vector<std::string> chosen = controllers;
+  if (chosen.empty()) {
+    for (const std::string_view k : default_compare_kinds()) chosen.emplace_back(k);
+  }
   std::error_code ec;
   for (const std::string& name : controller_names()) {
     for (const char* file : {"log.csv", "metrics.json"}) fs::remove(fs::path(dir) / name / file, ec);

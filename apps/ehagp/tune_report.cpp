@@ -72,7 +72,7 @@ void write_tune_report(const std::string& out, const TuneSummary& s) {
         "lattice steps; a move is kept only when it lowers the cost (fewer divergences, then no mean total "
         "variation of u above 1.5x the first guess's, then a lower mean + worst RMS error over the draws).\n\n"
      << "| knob | what it scales, and why | factor chosen |\n|---|---|---:|\n";
-  const auto& knobs = tuning_knobs();
+  const auto& knobs = tuning_knobs(s.controller);
   for (std::size_t k = 0; k < kKnobCount; ++k) {
     os << "| " << knobs[k].name << " | " << knobs[k].what << " | " << fixed(knob_factor(s.search.best[k]), 3)
        << " |\n";

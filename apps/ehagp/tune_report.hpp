@@ -23,7 +23,8 @@ struct TuneSummary {
   double control_rate_hz = 0.0;
   std::size_t draws = 0;
   double wall_time_s = 0.0;
-  std::vector<TuneRow> rows;  // first guess, tuned SMC+GP, tuned plain SMC
+  std::string controller;     // the kind tuned (controller.kind)
+  std::vector<TuneRow> rows;  // first guess, tuned kind (and for smc-gp, tuned plain SMC)
   std::string first_design;   // the first guess's rules and values, Markdown
   TuneResult search;
 };

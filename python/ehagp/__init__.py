@@ -27,7 +27,7 @@ from . import _ehagp
 
 __all__ = [
     "Scenario", "scenario", "scenario_names", "controller_names", "run", "compare", "simulate", "params",
-    "RunResult", "Columns", "SmcController", "ControlOutput", "OnlineGp", "fit_gp", "sweep", "SweepResult",
+    "RunResult", "Columns", "Controller", "controller_kinds", "SmcController", "ControlOutput", "OnlineGp", "fit_gp", "sweep", "SweepResult",
     "log_columns",
 ]
 
@@ -40,7 +40,7 @@ def scenario_names() -> list[str]:
 
 
 def controller_names() -> list[str]:
-    """The controller names: smc (plain SMC), smc-gp (the paper), smc-oracle (true d)."""
+    """The controller kinds' names (controller_kinds() describes each)."""
     return _ehagp.controller_names()
 
 
@@ -95,7 +95,7 @@ class Scenario:
 
     @property
     def controller(self) -> str:
-        """The controller selected: smc | smc-gp | smc-oracle."""
+        """The controller kind selected (controller_names())."""
         return self._core.controller
 
     def set(self, key: str, value) -> "Scenario":
@@ -118,7 +118,7 @@ class Scenario:
             raise KeyError(f"{key}: no such field (the keys of ehagp config --dump)") from None
 
     def with_controller(self, controller: str) -> "Scenario":
-        """A copy with the controller smc | smc-gp | smc-oracle selected."""
+        """A copy with the controller kind selected (controller_names())."""
         s = self.copy()
         s._core.select_controller(controller)
         return s
@@ -206,8 +206,8 @@ class RunResult:
 
 
 def run(scenario: Scenario | str = "cobem2019-tuned", controller: str | None = None, **overrides) -> RunResult:
-    """One closed-loop run (ehagp run): the scenario with `controller` (smc | smc-gp |
-    smc-oracle; None: the scenario's own) and optional overrides (gp__window=30).
+    """One closed-loop run (ehagp run): the scenario with `controller` (a kind of
+    controller_names(); None: the scenario's own) and optional overrides (gp__window=30).
 
     Returns a RunResult: .metrics as in metrics.json (errors in m, voltages in V,
     d in m/s^3, wall_time_s in s), and the log columns as NumPy arrays (one row per
@@ -224,9 +224,12 @@ def run(scenario: Scenario | str = "cobem2019-tuned", controller: str | None = N
     return RunResult(s, json.loads(text), columns)
 
 
-def compare(scenario: Scenario | str = "cobem2019-tuned", controllers=("smc", "smc-gp", "smc-oracle"),
-            **overrides) -> dict[str, RunResult]:
-    """The same scenario under each controller (ehagp compare): {controller: RunResult}."""
+def compare(scenario: Scenario | str = "cobem2019-tuned", controllers=None, **overrides) -> dict[str, RunResult]:
+    """The same scenario under each controller (ehagp compare): {controller: RunResult}; controllers=None
+    runs compare's default (every kind that is not simulator-only), e.g. ("smc", "smc-gp", "smc-oracle")
+    for the paper's comparison."""
+    if controllers is None:
+        controllers = [k["name"] for k in _ehagp.controller_kinds() if not k["simulator_only"]]
     base = _as_scenario(scenario).copy()
     if overrides:
         base.update(overrides)
@@ -248,6 +251,22 @@ def params(plant: Scenario | str = "cobem2019") -> dict:
     """The plant's derived numbers (ehagp params --json): a0 (1/s^3), a1 (1/s^2), a2 (1/s),
     omega_h_hz (Hz), b_at_rest_left / b_at_rest_right (m/(s^3 V))."""
     return _ehagp.derived_quantities(_as_scenario(plant)._core)
+
+
+class Controller(_ehagp.Controller):
+    """Any controller kind alone, as on a rig (controller_kinds(): smc, smc-gp, p-ff, pid-ff; the
+    simulator-only smc-oracle is refused): step(t, y) with the time (s) and the measured position (m)
+    returns a ControlOutput (u in V, x_hat, flags; the sliding-mode columns s, d_hat, sigma_d, kappa,
+    phi are NaN for the servo loops); reset() starts again. kind=None: the scenario's.
+    """
+
+    def __init__(self, scenario: Scenario | str = "cobem2019-tuned", kind: str | None = None):
+        super().__init__(_as_scenario(scenario)._core, kind or "")
+
+
+def controller_kinds() -> list[dict]:
+    """The controller-kind table: name, description, reads (the fields it reads), simulator_only."""
+    return _ehagp.controller_kinds()
 
 
 class SmcController(_ehagp.SmcController):

@@ -35,7 +35,7 @@ void bind_scenario(py::module_& m) {
       .def(py::init<>(), "The paper's defaults (scenario cobem2019's parameters, named 'custom').")
       .def_readwrite("name", &Scenario::name, "name written into metrics.json")
       .def_property_readonly("controller", [](const Scenario& s) { return controller_name(s); },
-                             "the controller selected: smc | smc-gp | smc-oracle")
+                             "the controller kind selected (controller_names())")
       .def("apply", [](Scenario& s, const std::vector<std::string>& assignments) {
             Scenario changed = s;  // all or nothing: a rejected assignment leaves the scenario as it was
             apply_overrides(changed, assignments);
@@ -44,7 +44,7 @@ void bind_scenario(py::module_& m) {
           py::arg("assignments"), "Applies 'section.key=value' assignments (TOML values) together, then validates.")
       .def("select_controller", [](Scenario& s, const std::string& name) {
             try {  // as `ehagp run --controller NAME` (apps/ehagp/cmd_run.cpp)
-              s.controller.compensator = parse_named(controller_table(), "--controller", name);
+              select_controller(s, name);
             } catch (const FieldError& e) {
               throw ConfigError(e.what());
             }

@@ -59,10 +59,12 @@ def test_columns_are_views_of_one_buffer_each():
 
 def test_compare_runs_each_controller():
     s = ehagp.scenario("cobem2019-tuned", simulation__duration_s=5.0)
-    runs = ehagp.compare(s)
-    assert list(runs) == ["smc", "smc-gp", "smc-oracle"]
-    assert [r.metrics["controller"] for r in runs.values()] == ["smc", "smc-gp", "smc-oracle"]
+    runs = ehagp.compare(s)  # the CLI's default: every kind but the simulator-only oracle
+    assert list(runs) == ["smc", "smc-gp", "p-ff", "pid-ff"]
+    assert [r.metrics["controller"] for r in runs.values()] == list(runs)
     assert runs["smc-gp"].metrics["rms_error_m"] < runs["smc"].metrics["rms_error_m"]
+    paper = ehagp.compare(s, controllers=("smc", "smc-gp", "smc-oracle"))
+    assert list(paper) == ["smc", "smc-gp", "smc-oracle"]
 
 
 def test_readme_number(source_dir):

@@ -45,7 +45,10 @@ void SmcParams::validate() const {
 }
 
 void ControllerParams::validate() const {
+  controller_kind(kind);  // throws FieldError listing the kinds
   smc.validate();
+  p_ff.validate("p_ff");
+  pid_ff.validate("pid_ff");
   nominal.validate("nominal");  // checked even when unused: a typo is reported, not kept
   differentiator.validate();
   if (differentiator.order < 2) {
@@ -71,27 +74,29 @@ void ControllerParams::validate() const {
 }
 
 SmcController::SmcController(const ControllerParams& params, const TrajectoryParams& trajectory,
-                             double control_period_s)
-    : SmcController(params, trajectory, control_period_s, AllowOracle{}) {
-  const bool oracle_compensator = params_.compensator == CompensatorKind::kOracle;
-  if (oracle_compensator || (params_.compensator == CompensatorKind::kGp && params_.label == LabelSource::kOracle)) {
-    const std::string field = oracle_compensator ? "controller.compensator" : "controller.label";
-    throw FieldError(field, "oracle", "not oracle on a rig",
-                     field + " = \"oracle\" is not allowed here: it needs the simulator's true jerk, which a rig does "
-                             "not have (use ehagp::SimulatedController from ehagp/sim/simulated_controller.hpp)");
-  }
-}
-
-SmcController::SmcController(const ControllerParams& params, const TrajectoryParams& trajectory,
-                             double control_period_s, AllowOracle)
+                             double control_period_s, OracleAccess access)
     : params_(params),
-      trajectory_(trajectory),
-      tc_(control_period_s),
+      compensator_kind_(controller_kind(params.kind).compensator),
+      needs_oracle_(compensator_kind_ == CompensatorKind::kOracle ||
+                    (compensator_kind_ == CompensatorKind::kGp && params.label == LabelSource::kOracle)),
+      clock_(control_period_s),
+      reference_(trajectory),
       layer_time_s_(1.0 / params.smc.sliding_bandwidth_rad_s),
       feature_map_(params.gp.features, params.gp.feature_scales) {
   params_.validate();
-  require_positive("control period", tc_);
-  external_reference_ = trajectory.kind == TrajectoryKind::kExternal;
+  if (!controller_kind(params_.kind).sliding_mode) {
+    throw FieldError("controller.kind", params_.kind, "smc, smc-gp or smc-oracle for SmcController",
+                     "controller.kind = \"" + params_.kind +
+                         "\" is not a sliding-mode kind: make it with ehagp::make_controller (controller_kinds.hpp)");
+  }
+  if (needs_oracle_ && access != OracleAccess::kSimulator) {
+    const std::string field = compensator_kind_ == CompensatorKind::kOracle ? "controller.kind" : "controller.label";
+    const std::string value = compensator_kind_ == CompensatorKind::kOracle ? params_.kind : "oracle";
+    throw FieldError(field, value, "not oracle on a rig",
+                     field + " = \"" + value + "\" is not allowed here: it needs the simulator's true jerk, which a rig "
+                             "does not have (use ehagp::SimulatedController from ehagp/sim/simulated_controller.hpp)");
+  }
+  require_positive("control period", control_period_s);
   b_hat_ = params_.smc.b_hat;
   if (params_.nominal_model) {
     const DerivedQuantities q = derived_quantities(params_.nominal);
@@ -100,7 +105,7 @@ SmcController::SmcController(const ControllerParams& params, const TrajectoryPar
   }
   differentiator_ = make_differentiator(params_.differentiator);
   if (params_.label == LabelSource::kJerkDifferentiator) jerk_differentiator_ = make_differentiator(params_.jerk_differentiator);
-  switch (params_.compensator) {
+  switch (compensator_kind_) {
     case CompensatorKind::kNone: compensator_ = std::make_unique<NoCompensator>(); break;
     case CompensatorKind::kOracle: compensator_ = std::make_unique<OracleCompensator>(); break;
     case CompensatorKind::kGp:
@@ -111,11 +116,11 @@ SmcController::SmcController(const ControllerParams& params, const TrajectoryPar
 }
 
 GpCompensator* SmcController::gp_compensator() noexcept {
-  return params_.compensator == CompensatorKind::kGp ? static_cast<GpCompensator*>(compensator_.get()) : nullptr;
+  return compensator_kind_ == CompensatorKind::kGp ? static_cast<GpCompensator*>(compensator_.get()) : nullptr;
 }
 
 const OnlineGp* SmcController::gp() const noexcept {
-  if (params_.compensator != CompensatorKind::kGp) return nullptr;
+  if (compensator_kind_ != CompensatorKind::kGp) return nullptr;
   return &static_cast<const GpCompensator&>(*compensator_).gp();
 }
 
@@ -123,9 +128,9 @@ void SmcController::reset() noexcept {
   differentiator_->reset();
   if (jerk_differentiator_) jerk_differentiator_->reset();
   if (GpCompensator* c = gp_compensator()) c->gp().clear();
-  has_previous_ = false;
-  t_prev_ = u_prev_ = f_hat_prev_ = xddot_prev_ = 0.0;
-  ref_prev_ = ReferenceSample{};
+  clock_.reset();
+  reference_.reset();
+  u_prev_ = f_hat_prev_ = xddot_prev_ = 0.0;
 }
 
 GpWindow SmcController::gp_window() const {
@@ -145,8 +150,8 @@ void SmcController::warm_start(const GpWindow& window) {
   reset();
   GpCompensator* c = gp_compensator();
   if (c == nullptr) {
-    throw std::invalid_argument("warm start: controller.compensator = \"" +
-                                std::string(mode_name(params_.compensator)) + "\" has no GP window; it must be \"gp\"");
+    throw std::invalid_argument("warm start: controller.kind = \"" + params_.kind +
+                                "\" has no GP window; it must be a kind with the GP compensator (smc-gp)");
   }
   if (window.input_dim != feature_map_.dim() || window.inputs.size() != window.size() * window.input_dim) {
     throw std::invalid_argument("warm start: the window has input_dim " + std::to_string(window.input_dim) +
@@ -173,91 +178,77 @@ double SmcController::observed_jerk(double oracle_jerk, double dt) const noexcep
   return 0.0;
 }
 
-SmcController::TickTime SmcController::tick_time(double t, std::uint32_t& flags) const noexcept {
-  if (!std::isfinite(t)) {  // taken as on time
-    flags |= kFlagJitter;
-    return {has_previous_ ? t_prev_ + tc_ : 0.0, tc_};
-  }
-  if (!has_previous_) return {t, tc_};
-  const double dt = t - t_prev_;
-  if (std::abs(dt - tc_) <= kJitterTolerance * tc_) return {t, tc_};
-  flags |= kFlagJitter;
-  return {t, dt > 0.0 ? dt : tc_};
-}
-
-ReferenceSample SmcController::reference(const TickInput& in, double t, std::uint32_t& flags) const noexcept {
-  if (in.reference) return *in.reference;
-  if (!external_reference_) return trajectory_(t);
-  flags |= kFlagNoReference;
-  return ref_prev_;
-}
-
 double SmcController::f_hat(const std::array<double, 3>& x_hat) const noexcept {
   if (!params_.nominal_model) return params_.smc.f_hat;
   return -(nominal_a_.a0 * x_hat[0] + nominal_a_.a1 * x_hat[1] + nominal_a_.a2 * x_hat[2]);  // -a^T x, eq. (1)
 }
 
 ControlOutput SmcController::step(const TickInput& in) noexcept {
-  return step_with_oracle(in, std::numeric_limits<double>::quiet_NaN());
-}
-
-ControlOutput SmcController::step_with_oracle(const TickInput& in, double oracle_jerk) noexcept {
   ControlOutput out;
+  SmcDiagnostics& diag = out.smc;
   const SmcParams& p = params_.smc;
-  const CompensatorKind kind = params_.compensator;
+  const CompensatorKind kind = compensator_kind_;
   const bool held_input_prior = params_.gp.prior_mean == GpPriorMean::kHeldInput;
+  const double oracle_jerk = in.oracle_jerk;
 
-  const TickTime time = tick_time(in.t, out.flags);
+  const TickClock::Time time = clock_.time_of(in.t, out.flags);
   const double dt = time.dt;
   out.dt = dt;
+  diag.b_hat = b_hat_;
+  if (!std::isfinite(in.y)) {  // a bad sample: the valve closed (0 V), no state touched
+    out.flags |= kFlagBadSample;
+    for (int i = 0; i < 3; ++i) out.x_hat[i] = differentiator_->estimate(i);
+    out.ref = reference_.at(in, time.t, out.flags);
+    return out;
+  }
 
   // Algorithm 1 lines 6-8: reference, tracking errors from the estimates, s (eq. 10).
   differentiator_->update(in.y, dt);
   if (jerk_differentiator_) jerk_differentiator_->update(in.y, dt);
   for (int i = 0; i < 3; ++i) out.x_hat[i] = differentiator_->estimate(i);
-  out.ref = reference(in, time.t, out.flags);
+  out.ref = reference_.at(in, time.t, out.flags);
   const double e = out.x_hat[0] - out.ref.position;
   const double e_dot = out.x_hat[1] - out.ref.velocity;
   const double e_ddot = out.x_hat[2] - out.ref.acceleration;
-  out.s = e_ddot + 2.0 * p.lambda * e_dot + p.lambda * p.lambda * e;  // eq. (10)
+  diag.s = e_ddot + 2.0 * p.lambda * e_dot + p.lambda * p.lambda * e;  // eq. (10)
   const double fh = f_hat(out.x_hat);
-  out.f_hat = fh;
+  diag.f_hat = fh;
 
   // Line 16 of the previous tick: add the pair completed by this sample.
-  if (has_previous_) {
-    out.label = observed_disturbance(observed_jerk(oracle_jerk, dt), f_hat_prev_, b_hat_, u_prev_);  // eq. (11)
-    if (kind == CompensatorKind::kGp && std::isfinite(out.label) &&
+  if (clock_.has_previous()) {
+    diag.label = observed_disturbance(observed_jerk(oracle_jerk, dt), f_hat_prev_, b_hat_, u_prev_);  // eq. (11)
+    if (kind == CompensatorKind::kGp && std::isfinite(diag.label) &&
         compensator_->learn({features_prev_.data(), feature_map_.dim()},
-                            gp_target(out.label, u_prev_, held_input_prior ? b_hat_ : 0.0))) {
+                            gp_target(diag.label, u_prev_, held_input_prior ? b_hat_ : 0.0))) {
       out.flags |= kFlagGpRepair;
     }
   }
 
   // Lines 9-12: d_hat, sigma_d, delta, kappa.
-  FeatureSignals sig{out.s, out.x_hat, u_prev_, out.ref};
+  FeatureSignals sig{diag.s, out.x_hat, u_prev_, out.ref};
   const std::span<const double> features = feature_map_(sig, features_now_);
   const double oracle_d = oracle_jerk - fh - b_hat_ * u_prev_;
   if (kind == CompensatorKind::kOracle && !std::isfinite(oracle_d)) out.flags |= kFlagNoOracle;
   const DisturbanceEstimate est = compensator_->estimate(features, oracle_d);
-  out.d_hat = std::isfinite(est.mean) ? est.mean : 0.0;
-  if (kind == CompensatorKind::kGp && held_input_prior) out.d_hat -= b_hat_ * u_prev_;  // + mu at this tick
-  out.sigma_d = std::isfinite(est.std) ? est.std : 0.0;
+  diag.d_hat = std::isfinite(est.mean) ? est.mean : 0.0;
+  if (kind == CompensatorKind::kGp && held_input_prior) diag.d_hat -= b_hat_ * u_prev_;  // + mu at this tick
+  diag.sigma_d = std::isfinite(est.std) ? est.std : 0.0;
   if (kind == CompensatorKind::kNone) {
-    out.kappa = p.kappa;
+    diag.kappa = p.kappa;
   } else {
     // The oracle goes through the same rule with sigma_d = 0, so only the estimate differs.
-    const double delta = std::abs(out.d_hat) + 2.0 * out.sigma_d;  // line 11 (Consideration 2)
-    out.kappa = p.eta + std::abs(out.d_hat) + delta;                 // line 12
+    const double delta = std::abs(diag.d_hat) + 2.0 * diag.sigma_d;  // line 11 (Consideration 2)
+    diag.kappa = p.eta + std::abs(diag.d_hat) + delta;                 // line 12
   }
   switch (p.boundary_layer) {
-    case BoundaryLayer::kFixed: out.phi = p.phi; break;
-    case BoundaryLayer::kSampled: out.phi = std::max(p.phi, out.kappa * tc_); break;
-    case BoundaryLayer::kBandwidth: out.phi = std::max(p.phi, out.kappa * layer_time_s_); break;
+    case BoundaryLayer::kFixed: diag.phi = p.phi; break;
+    case BoundaryLayer::kSampled: diag.phi = std::max(p.phi, diag.kappa * clock_.period_s()); break;
+    case BoundaryLayer::kBandwidth: diag.phi = std::max(p.phi, diag.kappa * layer_time_s_); break;
   }
 
   // Line 13, eq. (12).
-  double u = (-fh - out.d_hat + out.ref.jerk - 2.0 * p.lambda * e_ddot - p.lambda * p.lambda * e_dot -
-              out.kappa * sat(out.s / out.phi)) /
+  double u = (-fh - diag.d_hat + out.ref.jerk - 2.0 * p.lambda * e_ddot - p.lambda * p.lambda * e_dot -
+              diag.kappa * sat(diag.s / diag.phi)) /
              b_hat_;
   if (p.u_max_V > 0.0 && std::abs(u) > p.u_max_V) {
     u = std::copysign(p.u_max_V, u);
@@ -265,9 +256,8 @@ ControlOutput SmcController::step_with_oracle(const TickInput& in, double oracle
   }
   out.u = u;
 
-  has_previous_ = true;
-  t_prev_ = time.t;
-  ref_prev_ = out.ref;
+  clock_.commit(time.t);
+  reference_.commit(out.ref);
   u_prev_ = u;
   f_hat_prev_ = fh;
   xddot_prev_ = out.x_hat[2];

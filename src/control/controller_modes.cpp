@@ -28,11 +28,19 @@ constexpr std::array<Named<GpPriorMean>, 2> kPriorMeanNames{{
     {"held-input", GpPriorMean::kHeldInput},
 }};
 
+constexpr std::array<Named<ServoFeedforward>, 4> kServoFeedforwardNames{{
+    {"none", ServoFeedforward::kNone},
+    {"velocity", ServoFeedforward::kVelocity},
+    {"acceleration", ServoFeedforward::kAcceleration},
+    {"model", ServoFeedforward::kModel},
+}};
+
 }  // namespace
 
 std::span<const Named<CompensatorKind>> mode_names(CompensatorKind) noexcept { return kCompensatorNames; }
 std::span<const Named<LabelSource>> mode_names(LabelSource) noexcept { return kLabelNames; }
 std::span<const Named<BoundaryLayer>> mode_names(BoundaryLayer) noexcept { return kBoundaryLayerNames; }
 std::span<const Named<GpPriorMean>> mode_names(GpPriorMean) noexcept { return kPriorMeanNames; }
+std::span<const Named<ServoFeedforward>> mode_names(ServoFeedforward) noexcept { return kServoFeedforwardNames; }
 
 }  // namespace ehagp

@@ -7,6 +7,7 @@
 #include <fstream>
 #include <limits>
 #include <map>
+#include <optional>
 #include <set>
 #include <sstream>
 #include <toml++/toml.h>
@@ -14,6 +15,7 @@
 #include "ehagp/common/field_error.hpp"
 #include "ehagp/common/name_table.hpp"
 #include "ehagp/common/text.hpp"
+#include "ehagp/control/controller_kinds.hpp"
 #include "ehagp/io/csv_cells.hpp"
 #include "ehagp/io/reference_csv.hpp"
 #include "ehagp/io/text_file.hpp"
@@ -217,10 +219,45 @@ bool number_out_of_range(const std::string& value) {
   return errno == ERANGE && !value.empty() && end == value.c_str() + value.size();
 }
 
+// controller.compensator = none | gp | oracle, the selector of files written before
+// controller.kind (issue 21), read as controller.kind = smc | smc-gp | smc-oracle.
+// nullopt when root has no such key (root is then used as it is: a copy would lose its line numbers).
+std::optional<toml::table> with_legacy_compensator(const toml::table& root, const std::string& source, bool with_lines) {
+  const toml::table* sec = root.get_as<toml::table>("controller");
+  const toml::node* node = sec == nullptr ? nullptr : sec->get("compensator");
+  if (node == nullptr) return std::nullopt;
+  const std::string where =
+      source + (with_lines ? ":" + std::to_string(node->source().begin.line) : std::string()) + ": controller.compensator ";
+  const auto text = node->value_exact<std::string>();
+  std::string kind;
+  if (text) {
+    for (const ControllerKind& k : controller_kinds()) {
+      if (k.sliding_mode && mode_name(k.compensator) == *text) kind = std::string(k.name);
+    }
+  }
+  if (kind.empty()) {
+    const std::vector<std::string_view> names = names_in(mode_names(CompensatorKind{}));
+    throw ConfigError(where + "= " + (text ? quote(*text) : toml_type_name(*node)) + " is not allowed: one of " +
+                      join_names(names) + " (the older name of controller.kind = smc | smc-gp | smc-oracle)");
+  }
+  if (const toml::node* given = sec->get("kind")) {
+    if (given->value_exact<std::string>() != kind) {
+      throw ConfigError(where + "= " + quote(*text) + " contradicts controller.kind: give controller.kind only");
+    }
+  }
+  toml::table out = root;
+  toml::table& controller = *out.get_as<toml::table>("controller");
+  controller.erase("compensator");
+  controller.insert_or_assign("kind", kind);
+  return out;
+}
+
 // base_dir: where a relative trajectory.file is (the scenario file's folder; empty: the working directory).
-void apply_table(Scenario& scenario, const toml::table& root, const std::string& source, bool with_lines,
+void apply_table(Scenario& scenario, const toml::table& given, const std::string& source, bool with_lines,
                  const std::filesystem::path& base_dir = {}) {
   Scenario candidate = scenario;
+  const std::optional<toml::table> renamed = with_legacy_compensator(given, source, with_lines);
+  const toml::table& root = renamed ? *renamed : given;
   TomlLoader loader(root, source, with_lines);
   visit_scenario_fields(candidate, loader);
   loader.check_unknown();

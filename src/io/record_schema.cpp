@@ -3,6 +3,7 @@
 #include <nlohmann/json.hpp>
 
 #include "ehagp/common/build_info.hpp"
+#include "ehagp/control/controller_kinds.hpp"
 #include "ehagp/scenario/metrics.hpp"
 #include "ehagp/sim/run_record.hpp"
 
@@ -42,6 +43,19 @@ Json log_fields() {
   return out;
 }
 
+Json controller_kinds_json() {
+  Json out = Json::array();
+  for (const ControllerKind& k : controller_kinds()) {
+    out.push_back(Json{{"name", k.name},
+                       {"label", k.label},
+                       {"color", k.color},
+                       {"description", k.description},
+                       {"reads", k.reads},
+                       {"simulator_only", k.simulator_only}});
+  }
+  return out;
+}
+
 std::vector<std::string> names_of(const Json& fields) {
   std::vector<std::string> out;
   for (const Json& f : fields) out.push_back(f["name"].get<std::string>());
@@ -74,7 +88,8 @@ std::string schema_json() {
                {"git", build_git_describe()},
                {"metrics", metric_fields()},
                {"provenance", provenance_fields()},
-               {"log", log_fields()}};
+               {"log", log_fields()},
+               {"controllers", controller_kinds_json()}};
   return j.dump(2) + "\n";
 }
 

@@ -42,10 +42,18 @@ void MetricsAccumulator::on_tick(const TickRecord& r) {
   }
   sum_u2_ += u * u;
   max_abs_u_ = std::max(max_abs_u_, std::abs(u));
-  const double dd = r.control.d_hat - r.d_true;
-  sum_dd2_ += dd * dd;
-  if (std::abs(dd) <= 2.0 * r.control.sigma_d) ++covered_;
-  max_kappa_ = std::max(max_kappa_, r.control.kappa);
+  // The compensator's columns: only rows of a law that has them (the sliding-mode laws).
+  const SmcDiagnostics& smc = r.control.smc;
+  const double dd = smc.d_hat - r.d_true;
+  if (std::isfinite(dd)) {
+    sum_dd2_ += dd * dd;
+    if (std::abs(dd) <= 2.0 * smc.sigma_d) ++covered_;
+    ++estimated_;
+  }
+  if (std::isfinite(smc.kappa)) {
+    max_kappa_ = std::max(max_kappa_, smc.kappa);
+    ++with_kappa_;
+  }
   prev_t_ = r.t;
   prev_u_ = u;
   ++rows_;
@@ -59,15 +67,21 @@ Metrics MetricsAccumulator::finish(const RunStatus& status, const std::string& s
   m.ticks = rows_;
   m.max_abs_error_m = max_abs_e_;
   m.max_abs_u_V = max_abs_u_;
-  m.max_kappa = max_kappa_;
+  constexpr double kNone = std::numeric_limits<double>::quiet_NaN();  // written as null
+  m.max_kappa = with_kappa_ > 0 || rows_ == 0 ? max_kappa_ : kNone;
   m.itae = itae_;
   m.total_variation_u_V = total_variation_u_;
   if (rows_ > 0) {
     const auto n = static_cast<double>(rows_);
     m.rms_error_m = std::sqrt(sum_e2_ / n);
     m.rms_u_V = std::sqrt(sum_u2_ / n);
+  }
+  if (estimated_ > 0) {
+    const auto n = static_cast<double>(estimated_);
     m.rms_disturbance_error = std::sqrt(sum_dd2_ / n);
     m.two_sigma_coverage = static_cast<double>(covered_) / n;
+  } else if (rows_ > 0) {  // rows of a law without a compensator
+    m.rms_disturbance_error = m.two_sigma_coverage = kNone;
   }
   // A run that stopped before 5 s has no such error: NaN, written as null.
   m.rms_error_after_5s_m =

@@ -11,13 +11,6 @@
 namespace ehagp {
 namespace {
 
-// The controllers of the CLI, one per compensator.
-constexpr std::array<Named<CompensatorKind>, 3> kControllerNames{{
-    {"smc", CompensatorKind::kNone},
-    {"smc-gp", CompensatorKind::kGp},
-    {"smc-oracle", CompensatorKind::kOracle},
-}};
-
 Scenario paper_scenario() {
   Scenario s;  // every default is the paper's printed value
   s.controller = ControllerParams::paper();  // (already Scenario's default; ControllerParams{} is tuned)
@@ -173,21 +166,16 @@ Scenario builtin_scenario(const std::string& name) {
   throw std::invalid_argument("scenario \"" + name + "\" is not built in: allowed are " + list);
 }
 
-std::span<const Named<CompensatorKind>> controller_table() noexcept { return kControllerNames; }
-
 std::vector<std::string> controller_names() {
   std::vector<std::string> out;
-  out.reserve(kControllerNames.size());
-  for (const auto& entry : kControllerNames) out.emplace_back(entry.name);
+  for (const ControllerKind& k : controller_kinds()) out.emplace_back(k.name);
   return out;
 }
 
 void select_controller(Scenario& scenario, const std::string& controller_name) {
-  scenario.controller.compensator = parse_named(controller_table(), "controller", controller_name);
+  scenario.controller.kind = std::string(controller_kind(controller_name).name);
 }
 
-std::string controller_name(const Scenario& scenario) {
-  return std::string(name_in(controller_table(), scenario.controller.compensator));
-}
+std::string controller_name(const Scenario& scenario) { return scenario.controller.kind; }
 
 }  // namespace ehagp

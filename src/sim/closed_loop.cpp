@@ -15,7 +15,6 @@ RunStatus run_closed_loop(const EhaPlant& plant, const SimulationParams& sim, co
   sim.validate();
   const double tc = sim.control_period_s();
   const std::size_t ticks = sim.tick_count();
-  const double b_hat = controller.b_hat();
   const double error_bound = sim.divergence.error_bound_m(tracking_range_m);
 
   RunStatus status;
@@ -38,7 +37,10 @@ RunStatus run_closed_loop(const EhaPlant& plant, const SimulationParams& sim, co
     row.control = controller.step({t, sensor.measure(x[0])}, plant.jerk(x, stepper.valve_voltage(u_held)));
     const double u = row.control.u;
     // eq. (11) at the applied u (at the lagged valve voltage when the spool lags)
-    row.d_true = plant.disturbance(x, stepper.valve_voltage(u), row.control.f_hat, b_hat);
+    // (NaN for a law without the model f_hat, b_hat: only the sliding-mode laws have one)
+    row.d_true = std::isnan(row.control.smc.b_hat)
+                     ? kNoDiagnostic
+                     : plant.disturbance(x, stepper.valve_voltage(u), row.control.smc.f_hat, row.control.smc.b_hat);
     row.flags = row.control.flags;
     if ((row.flags & kFlagGpRepair) != 0U) ++status.gp_repairs;
     if ((row.flags & kFlagSaturated) != 0U) ++status.saturations;

@@ -18,6 +18,6 @@ const TrajectoryParams& simulable(const TrajectoryParams& trajectory) {
 
 SimulatedController::SimulatedController(const ControllerParams& params, const TrajectoryParams& trajectory,
                                          double control_period_s)
-    : SmcController(params, simulable(trajectory), control_period_s, AllowOracle{}) {}
+    : law_(make_controller(params, simulable(trajectory), control_period_s, OracleAccess::kSimulator)) {}
 
 }  // namespace ehagp

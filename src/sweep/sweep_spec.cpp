@@ -235,8 +235,8 @@ class SpecParser {
   // Checks that the key is a scenario field not chosen elsewhere; returns the field.
   FieldInfo check_key(const Entry& e, const std::string& table, const SweepSpec& spec) {
     const std::string name = table + "." + e.key;
-    if (e.key == "controller.compensator") {
-      fail(*e.node, name, "is not allowed: the compensator is chosen by controllers = [...] in [sweep]");
+    if (e.key == "controller.compensator" || e.key == "controller.kind") {
+      fail(*e.node, name, "is not allowed: the controller kind is chosen by controllers = [...] in [sweep]");
     }
     const auto field = find_scenario_field(spec.base, e.key);
     if (!field) fail(*e.node, name, "is not a scenario field: " + allowed_fields_hint(e.key));

@@ -2,12 +2,29 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 #include "ehagp/control/controller.hpp"
+#include "ehagp/control/servo_tuning.hpp"
 
 namespace ehagp {
 
-const std::array<Knob, kKnobCount>& tuning_knobs() noexcept {
+namespace {
+
+const std::array<Knob, kKnobCount>& servo_knobs() noexcept {
+  static const std::array<Knob, kKnobCount> knobs{{
+      {"sensitivity", "max_sensitivity - 1 of the servo rule: the loop gain it allows (Ms 1.6: GM 2.67, PM 36 deg)", -8,
+       8},
+      {"lag", "lag_hz, relative to the rule's corner: the resonance's attenuation against phase at crossover", -8, 8},
+      {"integral", "integral_ratio (pid-ff): omega_i / Kv, how fast the integral removes a gain mismatch", -8, 8},
+      {"blend", "deadzone_blend_V: the ramp of the dead-zone inverse (a wider one forgives a wrong edge)", -8, 8},
+      {"unused", "(no fifth servo knob)", 0, 0},
+      {"unused", "(no sixth servo knob)", 0, 0},
+  }};
+  return knobs;
+}
+
+const std::array<Knob, kKnobCount>& sliding_mode_knobs() noexcept {
   static const std::array<Knob, kKnobCount> knobs{{
       {"observer", "differentiator.high_gain_bandwidth_rad_s and controller.sliding_bandwidth_rad_s together: "
                    "the observer fraction of omega_h (measured edge omega_h / 3.3, docs/rates.md)", -12, 4},
@@ -21,6 +38,24 @@ const std::array<Knob, kKnobCount>& tuning_knobs() noexcept {
   return knobs;
 }
 
+void apply_servo_knobs(ServoParams& sp, const Scenario& first, const KnobPositions& positions) {
+  sp.max_sensitivity = 1.0 + (sp.max_sensitivity - 1.0) * knob_factor(positions[0]);
+  if (positions[1] != 0) {
+    const ServoModel model = servo_model(first.controller.nominal);
+    const ServoGains rule = servo_rule(model, sp, false, first.simulation.control_period_s());
+    const double base_hz = rule.lag_hz > 0.0 ? rule.lag_hz : model.omega_h_rad_s / (2.0 * std::numbers::pi);
+    sp.lag_hz = base_hz * knob_factor(positions[1]);
+  }
+  sp.integral_ratio *= knob_factor(positions[2]);
+  sp.deadzone_blend_V *= knob_factor(positions[3]);
+}
+
+}  // namespace
+
+const std::array<Knob, kKnobCount>& tuning_knobs(const std::string& kind) {
+  return controller_kind(kind).servo != nullptr ? servo_knobs() : sliding_mode_knobs();
+}
+
 double knob_factor(int position) noexcept {
   return std::exp2(static_cast<double>(position) / kKnobPositionsPerOctave);
 }
@@ -28,6 +63,10 @@ double knob_factor(int position) noexcept {
 Scenario apply_knobs(const Scenario& first, const KnobPositions& positions) {
   Scenario s = first;
   ControllerParams& c = s.controller;
+  if (const auto servo = controller_kind(c.kind).servo; servo != nullptr) {
+    apply_servo_knobs(c.*servo, first, positions);
+    return s;
+  }
   const double observer = knob_factor(positions[0]);
   c.differentiator.high_gain_bandwidth_rad_s *= observer;
   c.smc.sliding_bandwidth_rad_s *= observer * knob_factor(positions[1]);

@@ -27,7 +27,7 @@ TuneResult search_knobs(const Scenario& first, const TuneSearch& search, const s
     if (result.trials.size() >= search.max_candidates || stopped()) return false;
     TuneTrial t;
     t.positions = p;
-    t.cost = evaluate_candidate(apply_knobs(first, p), "smc-gp", search.set, stop);
+    t.cost = evaluate_candidate(apply_knobs(first, p), first.controller.kind, search.set, stop);
     if (stopped()) {
       result.interrupted = true;
       return false;
@@ -48,7 +48,7 @@ TuneResult search_knobs(const Scenario& first, const TuneSearch& search, const s
   result.trials[0].kept = true;
   tv_limit = kMaxTvGrowth * result.trials[0].cost.mean_tv_V;
   report();
-  const auto& knobs = tuning_knobs();
+  const auto& knobs = tuning_knobs(first.controller.kind);
   for (int step = kKnobPositionsPerOctave; step >= 1; step /= 2) {
     bool moved = true;
     while (moved) {

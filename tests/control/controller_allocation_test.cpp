@@ -20,7 +20,7 @@ namespace {
 
 struct Case {
   const char* name;
-  const char* compensator;
+  const char* kind;
   const char* label;
   const char* policy;
   std::vector<std::string> features;
@@ -33,7 +33,7 @@ class ControllerAllocation : public ::testing::TestWithParam<Case> {};
 TEST_P(ControllerAllocation, StepAllocatesNothing) {
   const Case& c = GetParam();
   ControllerParams p = ControllerParams::paper();
-  p.compensator = parse_mode<CompensatorKind>("controller.compensator", c.compensator);
+  p.kind = c.kind;
   p.label = parse_mode<LabelSource>("controller.label", c.label);
   p.smc.b_hat = 380.0;
   p.smc.boundary_layer = BoundaryLayer::kSampled;
@@ -63,12 +63,14 @@ TEST_P(ControllerAllocation, StepAllocatesNothing) {
 
 INSTANTIATE_TEST_SUITE_P(
     Compensators, ControllerAllocation,
-    ::testing::Values(Case{"none", "none", "estimate-difference", "fifo", {"s"}},
-                      Case{"gp", "gp", "estimate-difference", "fifo", {"s"}},
-                      Case{"oracle", "oracle", "estimate-difference", "fifo", {"s"}},
-                      Case{"gp_jerk_label", "gp", "jerk-differentiator", "fifo", {"s"}},
-                      Case{"gp_oracle_label_least_informative", "gp", "oracle", "least-informative", {"s"}},
-                      Case{"gp_three_features", "gp", "estimate-difference", "fifo", {"s", "xdot", "u_prev"}}),
+    ::testing::Values(Case{"none", "smc", "estimate-difference", "fifo", {"s"}},
+                      Case{"gp", "smc-gp", "estimate-difference", "fifo", {"s"}},
+                      Case{"oracle", "smc-oracle", "estimate-difference", "fifo", {"s"}},
+                      Case{"gp_jerk_label", "smc-gp", "jerk-differentiator", "fifo", {"s"}},
+                      Case{"gp_oracle_label_least_informative", "smc-gp", "oracle", "least-informative", {"s"}},
+                      Case{"gp_three_features", "smc-gp", "estimate-difference", "fifo", {"s", "xdot", "u_prev"}},
+                      Case{"p_ff", "p-ff", "estimate-difference", "fifo", {"s"}},
+                      Case{"pid_ff", "pid-ff", "estimate-difference", "fifo", {"s"}}),
     [](const auto& param_info) { return std::string(param_info.param.name); });
 
 // The rig's path: a streamed reference, late and missed samples, and a warm start.

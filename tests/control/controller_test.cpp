@@ -31,9 +31,9 @@ Ref paper_ref(double t) {
           -0.2 * w * w * w * std::sin(w * t)};
 }
 
-ControllerParams base_params(const char* compensator) {
+ControllerParams base_params(const char* kind) {
   ControllerParams p = ControllerParams::paper();
-  p.compensator = parse_mode<CompensatorKind>("controller.compensator", compensator);
+  p.kind = kind;
   p.smc.lambda = 25.0;
   p.smc.phi = 0.8;
   p.smc.eta = 0.5;
@@ -68,7 +68,7 @@ void expect_close(double expected, double actual, const char* what) {
 }
 
 TEST(SmcController, Eq12ByHandSaturatedSlidingVariable) {
-  const ControllerParams p = base_params("none");
+  const ControllerParams p = base_params("smc");
   SmcController c(p, TrajectoryParams{}, kTc);
   const double t = 3.0, y = 0.05;
   const ControlOutput out = c.step({t, y});
@@ -79,19 +79,19 @@ TEST(SmcController, Eq12ByHandSaturatedSlidingVariable) {
   EXPECT_EQ(out.x_hat[2], 0.0);
   expect_close(paper_ref(t).p, out.ref.position, "x_d");
   expect_close(paper_ref(t).j, out.ref.jerk, "x_d'''");
-  expect_close(h.s, out.s, "s");
+  expect_close(h.s, out.smc.s, "s");
   expect_close(h.u, out.u, "u");
-  EXPECT_EQ(out.kappa, p.smc.kappa);  // plain SMC: the constant kappa
-  EXPECT_EQ(out.phi, p.smc.phi);
-  EXPECT_EQ(out.d_hat, 0.0);
-  EXPECT_EQ(out.sigma_d, 0.0);
-  EXPECT_EQ(out.f_hat, p.smc.f_hat);
-  EXPECT_TRUE(std::isnan(out.label));  // no previous tick yet
+  EXPECT_EQ(out.smc.kappa, p.smc.kappa);  // plain SMC: the constant kappa
+  EXPECT_EQ(out.smc.phi, p.smc.phi);
+  EXPECT_EQ(out.smc.d_hat, 0.0);
+  EXPECT_EQ(out.smc.sigma_d, 0.0);
+  EXPECT_EQ(out.smc.f_hat, p.smc.f_hat);
+  EXPECT_TRUE(std::isnan(out.smc.label));  // no previous tick yet
   EXPECT_EQ(out.flags, 0U);
 }
 
 TEST(SmcController, Eq12ByHandInsideTheBoundaryLayer) {
-  const ControllerParams p = base_params("none");
+  const ControllerParams p = base_params("smc");
   SmcController c(p, TrajectoryParams{}, kTc);
   const double t = 3.0;
   const Ref r = paper_ref(t);
@@ -102,50 +102,50 @@ TEST(SmcController, Eq12ByHandInsideTheBoundaryLayer) {
   const ControlOutput out = c.step({t, y});
   const HandTick h = eq12_by_hand(p, t, y, 0.0, p.smc.kappa, p.smc.phi);
   EXPECT_NEAR(h.s, 0.3, 1e-12);
-  expect_close(h.s, out.s, "s");
+  expect_close(h.s, out.smc.s, "s");
   expect_close(h.u, out.u, "u");
 }
 
 TEST(SmcController, GpFirstTickUsesThePriorVariance) {
   // Empty GP: d_hat = prior mean 0, sigma_d = sigma_f = 3, so (Algorithm 1
   // lines 11-12) delta = 0 + 2*3 and kappa = eta + 0 + 6 = 6.5.
-  ControllerParams p = base_params("gp");
+  ControllerParams p = base_params("smc-gp");
   p.smc.boundary_layer = BoundaryLayer::kSampled;
   const double tc = 0.5;  // long period: kappa Tc = 3.25 > phi = 0.8, so the sampled rule acts
   SmcController c(p, TrajectoryParams{}, tc);
   const double t = 3.0, y = 0.041;
   const ControlOutput out = c.step({t, y});
-  EXPECT_NEAR(out.d_hat, 0.0, 1e-15);
-  EXPECT_NEAR(out.sigma_d, 3.0, 1e-12);
-  EXPECT_NEAR(out.kappa, 6.5, 1e-12);
-  EXPECT_NEAR(out.phi, 6.5 * tc, 1e-12);  // phi_k = max(phi, kappa_k Tc)
+  EXPECT_NEAR(out.smc.d_hat, 0.0, 1e-15);
+  EXPECT_NEAR(out.smc.sigma_d, 3.0, 1e-12);
+  EXPECT_NEAR(out.smc.kappa, 6.5, 1e-12);
+  EXPECT_NEAR(out.smc.phi, 6.5 * tc, 1e-12);  // phi_k = max(phi, kappa_k Tc)
   const HandTick h = eq12_by_hand(p, t, y, 0.0, 6.5, 6.5 * tc);
   expect_close(h.u, out.u, "u");
 }
 
 TEST(SmcController, SampledBoundaryLayerKeepsPhiWhenLarger) {
-  ControllerParams p = base_params("gp");
+  ControllerParams p = base_params("smc-gp");
   p.smc.boundary_layer = BoundaryLayer::kSampled;
   SmcController c(p, TrajectoryParams{}, kTc);  // kappa Tc = 0.065 < 0.8
   const ControlOutput out = c.step({3.0, 0.041});
-  EXPECT_EQ(out.phi, 0.8);
+  EXPECT_EQ(out.smc.phi, 0.8);
 }
 
 // The bandwidth rule, phi_k = max(phi, kappa_k / omega_s): the sliding pole kappa/phi
 // is capped at omega_s whatever the period (kappa = 6.5 on the first GP tick).
 TEST(SmcController, BandwidthBoundaryLayerCapsTheSlidingPoleAtOmegaS) {
-  ControllerParams p = base_params("gp");
+  ControllerParams p = base_params("smc-gp");
   p.smc.boundary_layer = BoundaryLayer::kBandwidth;
   p.smc.sliding_bandwidth_rad_s = 2.0;  // kappa / omega_s = 3.25 > phi = 0.8
   SmcController c(p, TrajectoryParams{}, kTc);
   const double t = 3.0, y = 0.041;
   const ControlOutput out = c.step({t, y});
-  EXPECT_NEAR(out.kappa, 6.5, 1e-12);
-  EXPECT_NEAR(out.phi, 3.25, 1e-12);
+  EXPECT_NEAR(out.smc.kappa, 6.5, 1e-12);
+  EXPECT_NEAR(out.smc.phi, 3.25, 1e-12);
   expect_close(eq12_by_hand(p, t, y, 0.0, 6.5, 3.25).u, out.u, "u");
   p.smc.sliding_bandwidth_rad_s = 100.0;  // kappa / omega_s = 0.065 < phi: phi is kept
   SmcController wide(p, TrajectoryParams{}, kTc);
-  EXPECT_EQ(wide.step({t, y}).phi, 0.8);
+  EXPECT_EQ(wide.step({t, y}).smc.phi, 0.8);
   p.smc.sliding_bandwidth_rad_s = 0.0;
   EXPECT_THROW(p.validate(), std::invalid_argument);
 }
@@ -153,27 +153,27 @@ TEST(SmcController, BandwidthBoundaryLayerCapsTheSlidingPoleAtOmegaS) {
 TEST(SmcController, OracleFirstTick) {
   // oracle d = x''' - f_hat - b_hat u_prev with u_prev = 0: 2 - 1.5 = 0.5;
   // sigma_d = 0, so kappa = eta + |d| + (|d| + 0) = 0.5 + 0.5 + 0.5 = 1.5.
-  const ControllerParams p = base_params("oracle");
+  const ControllerParams p = base_params("smc-oracle");
   SimulatedController c(p, TrajectoryParams{}, kTc);
   const double t = 3.0, y = 0.05;
   const ControlOutput out = c.step({t, y}, 2.0);
-  EXPECT_EQ(out.d_hat, 0.5);
-  EXPECT_EQ(out.sigma_d, 0.0);
-  EXPECT_EQ(out.kappa, 1.5);
+  EXPECT_EQ(out.smc.d_hat, 0.5);
+  EXPECT_EQ(out.smc.sigma_d, 0.0);
+  EXPECT_EQ(out.smc.kappa, 1.5);
   expect_close(eq12_by_hand(p, t, y, 0.5, 1.5, p.smc.phi).u, out.u, "u");
   EXPECT_EQ(out.flags & kFlagNoOracle, 0U);
 }
 
 TEST(SmcController, OracleWithoutOracleSignalIsFlaggedAndFinite) {
-  SimulatedController c(base_params("oracle"), TrajectoryParams{}, kTc);
+  SimulatedController c(base_params("smc-oracle"), TrajectoryParams{}, kTc);
   const ControlOutput out = c.step({3.0, 0.05}, std::numeric_limits<double>::quiet_NaN());
   EXPECT_NE(out.flags & kFlagNoOracle, 0U);
   EXPECT_TRUE(std::isfinite(out.u));
-  EXPECT_EQ(out.d_hat, 0.0);
+  EXPECT_EQ(out.smc.d_hat, 0.0);
 }
 
 TEST(SmcController, SaturationClipsAndFlags) {
-  ControllerParams p = base_params("none");
+  ControllerParams p = base_params("smc");
   p.smc.u_max_V = 1e-4;
   SmcController c(p, TrajectoryParams{}, kTc);
   const ControlOutput out = c.step({3.0, 0.05});
@@ -185,37 +185,37 @@ TEST(SmcController, SaturationClipsAndFlags) {
 
 TEST(SmcController, EstimateDifferenceLabelOfThePreviousTick) {
   // Label of tick k (for tick k-1): (x''_hat[k] - x''_hat[k-1]) / Tc - f_hat - b_hat u[k-1].
-  const ControllerParams p = base_params("gp");
+  const ControllerParams p = base_params("smc-gp");
   SmcController c(p, TrajectoryParams{}, kTc);
   const ControlOutput o1 = c.step({3.0, 0.0380});
   const ControlOutput o2 = c.step({3.0 + kTc, 0.0384});
   const ControlOutput o3 = c.step({3.0 + 2 * kTc, 0.0391});
-  ASSERT_TRUE(std::isfinite(o2.label));
-  expect_close((o2.x_hat[2] - o1.x_hat[2]) / kTc - p.smc.f_hat - p.smc.b_hat * o1.u, o2.label, "label 2");
-  expect_close((o3.x_hat[2] - o2.x_hat[2]) / kTc - p.smc.f_hat - p.smc.b_hat * o2.u, o3.label, "label 3");
+  ASSERT_TRUE(std::isfinite(o2.smc.label));
+  expect_close((o2.x_hat[2] - o1.x_hat[2]) / kTc - p.smc.f_hat - p.smc.b_hat * o1.u, o2.smc.label, "label 2");
+  expect_close((o3.x_hat[2] - o2.x_hat[2]) / kTc - p.smc.f_hat - p.smc.b_hat * o2.u, o3.smc.label, "label 3");
   // One pair is added per tick after the first, before predicting.
   ASSERT_NE(c.gp(), nullptr);
   EXPECT_EQ(c.gp()->size(), 2U);
 }
 
 TEST(SmcController, OracleLabel) {
-  ControllerParams p = base_params("gp");
+  ControllerParams p = base_params("smc-gp");
   p.label = LabelSource::kOracle;
   SimulatedController c(p, TrajectoryParams{}, kTc);
   const ControlOutput o1 = c.step({3.0, 0.038}, 4.0);
   const ControlOutput o2 = c.step({3.01, 0.0384}, -7.0);
-  expect_close(-7.0 - p.smc.f_hat - p.smc.b_hat * o1.u, o2.label, "oracle label");
+  expect_close(-7.0 - p.smc.f_hat - p.smc.b_hat * o1.u, o2.smc.label, "oracle label");
 }
 
 TEST(SmcController, NoGpForOtherCompensators) {
-  SmcController a(base_params("none"), TrajectoryParams{}, kTc);
-  SimulatedController b(base_params("oracle"), TrajectoryParams{}, kTc);
+  SmcController a(base_params("smc"), TrajectoryParams{}, kTc);
+  SmcController b(base_params("smc-oracle"), TrajectoryParams{}, kTc, OracleAccess::kSimulator);
   EXPECT_EQ(a.gp(), nullptr);
   EXPECT_EQ(b.gp(), nullptr);
 }
 
 TEST(SmcController, RejectsBadParameters) {
-  ControllerParams p = base_params("gp");
+  ControllerParams p = base_params("smc-gp");
   EXPECT_THROW(SmcController(p, TrajectoryParams{}, 0.0), std::invalid_argument);
   p.smc.lambda = -1;
   EXPECT_THROW(SmcController(p, TrajectoryParams{}, kTc), std::invalid_argument);
@@ -223,8 +223,8 @@ TEST(SmcController, RejectsBadParameters) {
 
 // A rig has no true jerk: SmcController refuses the oracle, SimulatedController takes it.
 TEST(SmcController, RejectsTheOracleOnARig) {
-  EXPECT_THROW(SmcController(base_params("oracle"), TrajectoryParams{}, kTc), std::invalid_argument);
-  ControllerParams p = base_params("gp");
+  EXPECT_THROW(SmcController(base_params("smc-oracle"), TrajectoryParams{}, kTc), std::invalid_argument);
+  ControllerParams p = base_params("smc-gp");
   p.label = LabelSource::kOracle;
   EXPECT_THROW(SmcController(p, TrajectoryParams{}, kTc), std::invalid_argument);
   EXPECT_NO_THROW(SimulatedController(p, TrajectoryParams{}, kTc));
@@ -239,15 +239,15 @@ TEST(SmcController, RejectsTheOracleOnARig) {
 std::vector<std::uint64_t> bits(const ControlOutput& o) {
   std::vector<std::uint64_t> b;
   for (const double v : {o.u, o.x_hat[0], o.x_hat[1], o.x_hat[2], o.ref.position, o.ref.velocity,
-                         o.ref.acceleration, o.ref.jerk, o.s, o.f_hat, o.d_hat, o.sigma_d, o.kappa, o.phi, o.label}) {
+                         o.ref.acceleration, o.ref.jerk, o.smc.s, o.smc.f_hat, o.smc.d_hat, o.smc.sigma_d, o.smc.kappa, o.smc.phi, o.smc.label}) {
     b.push_back(std::bit_cast<std::uint64_t>(v));
   }
   b.push_back(o.flags);
   return b;
 }
 
-ControllerParams tuned_like(const char* compensator) {
-  ControllerParams p = base_params(compensator);
+ControllerParams tuned_like(const char* kind) {
+  ControllerParams p = base_params(kind);
   p.smc.f_hat = 0.0;
   p.smc.boundary_layer = BoundaryLayer::kSampled;
   p.gp.window = 30;
@@ -262,7 +262,7 @@ TickInput input_at(int k) {
 double oracle_at(int k) { return 0.3 * std::sin(3.0 * k * kTc); }
 
 TEST(SmcController, TwoControllersGiveBitIdenticalOutputs) {
-  for (const char* comp : {"none", "gp", "oracle"}) {
+  for (const char* comp : {"smc", "smc-gp", "smc-oracle"}) {
     SimulatedController a(tuned_like(comp), TrajectoryParams{}, kTc);
     SimulatedController b(tuned_like(comp), TrajectoryParams{}, kTc);
     int mismatches = 0;
@@ -275,7 +275,7 @@ TEST(SmcController, TwoControllersGiveBitIdenticalOutputs) {
 }
 
 TEST(SmcController, ResetReplaysIdentically) {
-  SmcController a(tuned_like("gp"), TrajectoryParams{}, kTc);
+  SmcController a(tuned_like("smc-gp"), TrajectoryParams{}, kTc);
   std::vector<std::vector<std::uint64_t>> first;
   for (int k = 0; k < 500; ++k) first.push_back(bits(a.step(input_at(k))));
   a.reset();
@@ -285,7 +285,7 @@ TEST(SmcController, ResetReplaysIdentically) {
 }
 
 TEST(SmcController, GpWindowFillsToItsCapacity) {
-  SmcController a(tuned_like("gp"), TrajectoryParams{}, kTc);
+  SmcController a(tuned_like("smc-gp"), TrajectoryParams{}, kTc);
   bool all_finite = true;
   for (int k = 0; k < 200; ++k) all_finite = all_finite && std::isfinite(a.step(input_at(k)).u);
   EXPECT_TRUE(all_finite);

@@ -49,8 +49,8 @@ TEST(RigApi, JitterWithinToleranceIntegratesOverTc) {
     EXPECT_EQ(b.dt, kTc) << k;
     for (int i = 0; i < 3; ++i) differing += std::bit_cast<std::uint64_t>(a.x_hat[i]) != std::bit_cast<std::uint64_t>(b.x_hat[i]);
     if (k > 0) {  // eq. (11) over Tc (u differs: the reference is taken at the measured t)
-      const double expected = (b.x_hat[2] - prev.x_hat[2]) / kTc - prev.f_hat - jittery.b_hat() * prev.u;
-      EXPECT_NEAR(b.label, expected, 1e-9 * (1.0 + std::abs(expected))) << k;
+      const double expected = (b.x_hat[2] - prev.x_hat[2]) / kTc - prev.smc.f_hat - jittery.b_hat() * prev.u;
+      EXPECT_NEAR(b.smc.label, expected, 1e-9 * (1.0 + std::abs(expected))) << k;
     }
     prev = b;
   }
@@ -73,8 +73,8 @@ TEST(RigApi, MissedTickUsesTheMeasuredPeriod) {
     EXPECT_NEAR(out.dt, taus[k], 1e-15) << k;
     for (int i = 0; i < 3; ++i) EXPECT_EQ(out.x_hat[i], reference->estimate(i)) << k << " " << i;
     if (k == 2) {  // eq. (11) label over the real period
-      const double expected = (out.x_hat[2] - prev.x_hat[2]) / (2 * kTc) - prev.f_hat - c.b_hat() * prev.u;
-      EXPECT_NEAR(out.label, expected, 1e-9 * std::abs(expected));
+      const double expected = (out.x_hat[2] - prev.x_hat[2]) / (2 * kTc) - prev.smc.f_hat - c.b_hat() * prev.u;
+      EXPECT_NEAR(out.smc.label, expected, 1e-9 * std::abs(expected));
     }
     prev = out;
   }
@@ -124,7 +124,7 @@ TEST(RigApi, ExternalReferenceIsUsedAndHeld) {
   const double lam = p.smc.lambda;
   // First sample: x_hat = [y, 0, 0] (differentiator.hpp).
   const double s = (0.0 - r.acceleration) + 2 * lam * (0.0 - r.velocity) + lam * lam * (y - r.position);
-  EXPECT_NEAR(first.s, s, 1e-12 * std::abs(s));
+  EXPECT_NEAR(first.smc.s, s, 1e-12 * std::abs(s));
   EXPECT_EQ(first.ref.jerk, r.jerk);
   const ControlOutput held = c.step({2.0 + kTc, y});
   EXPECT_NE(held.flags & kFlagNoReference, 0U);
@@ -172,12 +172,12 @@ TEST(RigApi, WarmStartPredictsFromTheSavedPairs) {
   Eigen::VectorXd ks(n), targets(n);
   for (Eigen::Index i = 0; i < n; ++i) {
     targets(i) = w.targets[static_cast<std::size_t>(i)];
-    ks(i) = k(w.inputs[static_cast<std::size_t>(i)], out.s);
+    ks(i) = k(w.inputs[static_cast<std::size_t>(i)], out.smc.s);
     for (Eigen::Index j = 0; j < n; ++j) K(i, j) = k(w.inputs[static_cast<std::size_t>(i)], w.inputs[static_cast<std::size_t>(j)]);
   }
   K.diagonal().array() += h.noise_std * h.noise_std;
   const double mean = ks.dot(K.llt().solve(targets));
-  EXPECT_NEAR(out.d_hat, mean, 1e-9 * (1.0 + std::abs(mean)));
+  EXPECT_NEAR(out.smc.d_hat, mean, 1e-9 * (1.0 + std::abs(mean)));
   EXPECT_LT(c.gp_consistency_error(), 1e-12);
 }
 
@@ -194,7 +194,7 @@ TEST(RigApi, WarmStartRejectsAWindowThatDoesNotFit) {
   SmcController d(gp_params(), TrajectoryParams{}, kTc);
   EXPECT_THROW(d.warm_start(two_d), std::invalid_argument);
   ControllerParams none = gp_params();
-  none.compensator = CompensatorKind::kNone;
+  none.kind = "smc";
   SmcController e(none, TrajectoryParams{}, kTc);
   EXPECT_THROW(e.warm_start(w), std::invalid_argument);
   EXPECT_EQ(e.gp_window().size(), 0U);

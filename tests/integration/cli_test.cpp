@@ -532,13 +532,18 @@ TEST_F(CliTest, ConfigTomlOfARunRepeatsItBitForBit) {
 TEST_F(CliTest, CompareWritesAConfigPerController) {
   const CliResult r = run("compare --scenario cobem2019-tuned --set simulation.duration_s=1 --out cmp --no-figures");
   ASSERT_EQ(r.code, 0) << r.err;
-  for (const char* c : {"smc", "smc-gp", "smc-oracle"}) {
+  // compare's default: every kind but the simulator-only oracle (issue 21), each in its folder with its kind
+  for (const char* c : {"smc", "smc-gp", "p-ff", "pid-ff"}) {
     const std::string config = slurp(work_ / "cmp" / c / "config.toml");
     EXPECT_NE(config.find("duration_s = 1.0"), std::string::npos) << c;
+    EXPECT_NE(config.find("kind = \"" + std::string(c) + "\""), std::string::npos) << c;
     EXPECT_TRUE(fs::exists(work_ / "cmp" / c / "log.schema.json")) << c;
   }
-  EXPECT_NE(slurp(work_ / "cmp" / "smc" / "config.toml").find("compensator = \"none\""), std::string::npos);
-  EXPECT_NE(slurp(work_ / "cmp" / "smc-oracle" / "config.toml").find("compensator = \"oracle\""), std::string::npos);
+  EXPECT_FALSE(fs::exists(work_ / "cmp" / "smc-oracle")) << "the oracle runs only on request";
+  const CliResult oracle =
+      run("compare --scenario cobem2019-tuned --set simulation.duration_s=1 --out cmp2 --no-figures --controllers smc-oracle");
+  ASSERT_EQ(oracle.code, 0) << oracle.err;
+  EXPECT_NE(slurp(work_ / "cmp2" / "smc-oracle" / "config.toml").find("kind = \"smc-oracle\""), std::string::npos);
 }
 
 TEST_F(CliTest, VersionNamesTheVersionAndTheGitDescribe) {

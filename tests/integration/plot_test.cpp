@@ -83,14 +83,17 @@ TEST_F(PlotCommand, WhatCannotBeDrawnExitsTwo) {
 }
 
 TEST_F(PlotCommand, CompareControllersRunsExactlyThose) {
-  ASSERT_EQ(cli({"compare", "--set", "simulation.duration_s=0.5", "--no-figures", "--out", "c"}).code, 0);
+  ASSERT_EQ(cli({"compare", "--set", "simulation.duration_s=0.5", "--no-figures", "--controllers",
+                 "smc,smc-gp,smc-oracle,p-ff", "--out", "c"}).code, 0);
   ASSERT_TRUE(fs::exists(work_ / "c" / "smc-oracle" / "log.csv"));
+  ASSERT_TRUE(fs::exists(work_ / "c" / "p-ff" / "log.csv"));
   const CliResult r =
       cli({"compare", "--set", "simulation.duration_s=0.5", "--controllers", "smc,smc-gp", "--no-figures", "--out", "c"});
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_TRUE(fs::exists(work_ / "c" / "smc" / "log.csv"));
   EXPECT_TRUE(fs::exists(work_ / "c" / "smc-gp" / "log.csv"));
   EXPECT_FALSE(fs::exists(work_ / "c" / "smc-oracle" / "log.csv"));  // the earlier compare's is removed, not kept
+  EXPECT_FALSE(fs::exists(work_ / "c" / "p-ff" / "log.csv"));
   EXPECT_NE(r.out.find("| smc-gp |"), std::string::npos) << r.out;
   EXPECT_EQ(r.out.find("smc-oracle"), std::string::npos) << r.out;
   const CliResult bad = cli({"compare", "--controllers", "smc,smc-orcale", "--out", "d"});

@@ -68,8 +68,8 @@ Counted count_allocations(F&& f) {
 class HealthCheck final : public TickSink {
  public:
   void on_tick(const TickRecord& r) override {
-    if (!std::isfinite(r.control.u) || !r.x.allFinite() || !std::isfinite(r.control.d_hat) ||
-        !std::isfinite(r.control.sigma_d)) {
+    if (!std::isfinite(r.control.u) || !r.x.allFinite() || !std::isfinite(r.control.smc.d_hat) ||
+        !std::isfinite(r.control.smc.sigma_d)) {
       ++non_finite;
     }
     max_abs_error = std::max(max_abs_error, std::abs(r.x[0] - r.control.ref.position));
@@ -136,13 +136,15 @@ TEST(Soak, GpFactorDoesNotDriftOverOneHour) {
   s.validate();
   const EhaPlant plant(s.plant);
   SimulatedController controller(s.controller, s.trajectory, s.simulation.control_period_s());
-  ASSERT_NE(controller.gp(), nullptr);
+  const auto* smc = dynamic_cast<const SmcController*>(&controller.law());
+  ASSERT_NE(smc, nullptr);
+  ASSERT_NE(smc->gp(), nullptr);
 
   HealthCheck rows;
   const RunStatus status = run_closed_loop(plant, s.simulation, s.sensor, controller, rows);
   expect_healthy(rows, status.diverged, status.interrupted, status.diverged_reason);
 
-  const OnlineGp* gp = controller.gp();
+  const OnlineGp* gp = smc->gp();
   EXPECT_EQ(gp->size(), gp->capacity()) << "the window is full after an hour";
   const GpDiagnostics& d = gp->diagnostics();
   EXPECT_GE(d.added, kHourTicks - 2 - gp->capacity()) << "nearly every tick adds a pair";
@@ -150,7 +152,7 @@ TEST(Soak, GpFactorDoesNotDriftOverOneHour) {
   EXPECT_EQ(d.rejected_wrong_dimension, 0U);
   EXPECT_EQ(d.invalid_queries, 0U);
 
-  const double drift = controller.gp_consistency_error();
+  const double drift = smc->gp_consistency_error();
   EXPECT_TRUE(std::isfinite(drift));
   EXPECT_LT(drift, 1e-9) << "max |L - L_fresh| / max |L_fresh| after an hour";
   std::printf("soak: GP after 1 h: %llu added, %llu evicted, %llu jitter repairs, %llu rejected; "

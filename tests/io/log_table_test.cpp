@@ -181,9 +181,9 @@ TEST(LoggedGpPairs, ReadBackARealLogExactly) {
   ASSERT_EQ(static_cast<std::size_t>(p.labels.size()), rows.size() - 1) << "every tick after the first has a label";
   for (std::size_t k = 1; k < rows.size(); ++k) {
     const auto j = static_cast<Eigen::Index>(k - 1);
-    EXPECT_EQ(p.labels(j), rows[k].control.label) << k;
+    EXPECT_EQ(p.labels(j), rows[k].control.smc.label) << k;
     EXPECT_EQ(p.d_true(j), rows[k].d_true) << k;
-    EXPECT_EQ(p.features(j, 0), rows[k - 1].control.s) << k;
+    EXPECT_EQ(p.features(j, 0), rows[k - 1].control.smc.s) << k;
     EXPECT_EQ(p.features(j, 1), rows[k - 1].control.x_hat[1]) << k;
     EXPECT_EQ(p.features(j, 2), k >= 2 ? rows[k - 2].control.u : 0.0) << k;
     EXPECT_EQ(p.held_u(j), rows[k - 1].control.u) << k;

@@ -26,9 +26,9 @@ TickRecord tick(double t, double x, double xd, double u, double d_hat, double d_
   r.x = State(x, 0.0, 0.0);
   r.control.ref.position = xd;
   r.control.u = u;
-  r.control.d_hat = d_hat;
-  r.control.sigma_d = sigma_d;
-  r.control.kappa = kappa;
+  r.control.smc.d_hat = d_hat;
+  r.control.smc.sigma_d = sigma_d;
+  r.control.smc.kappa = kappa;
   r.d_true = d_true;
   return r;
 }
@@ -184,8 +184,8 @@ TEST(LogCsv, HeaderRowsAndEmptyFirstLabel) {
   const fs::path dir = mkdtemp(tmpl.data());
   const std::string path = (dir / "log.csv").string();
   RunRecord rec = hand_record();
-  rec.ticks[0].control.label = std::numeric_limits<double>::quiet_NaN();
-  rec.ticks[1].control.label = 0.5;
+  rec.ticks[0].control.smc.label = std::numeric_limits<double>::quiet_NaN();
+  rec.ticks[1].control.smc.label = 0.5;
   rec.ticks[1].flags = 3;
   write_log_csv(path, rec);
   std::ifstream in(path);

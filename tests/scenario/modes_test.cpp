@@ -45,9 +45,10 @@ TEST(ModeTables, EveryModeFieldRoundTripsAndIsDocumented) {
       }
     }
   });
-  // compensator, label, boundary_layer, integrator, trajectory.kind, gp.policy, gp.features,
-  // gp.prior_mean, and kind + discretization of both differentiators.
-  EXPECT_EQ(mode_fields, 12);
+  // label, boundary_layer, integrator, trajectory.kind, gp.policy, gp.features, gp.prior_mean,
+  // kind + discretization of both differentiators, and p_ff / pid_ff.feedforward (controller.kind
+  // is a string checked against the controller-kind table, not an enum).
+  EXPECT_EQ(mode_fields, 13);
 }
 
 TEST(ModeTables, UnknownNameNamesFieldValueAndAllowed) {
@@ -83,16 +84,34 @@ TEST(ClosestName, OnlyForLikelyTypos) {
   EXPECT_EQ(closest_name("", names), "");  // "gp" is 2 edits away, more than 1
 }
 
-TEST(ControllerTable, CliNamesSelectTheCompensator) {
+TEST(ControllerTable, CliNamesSelectTheKindAndItsCompensator) {
   Scenario s;
   select_controller(s, "smc");
-  EXPECT_EQ(s.controller.compensator, CompensatorKind::kNone);
+  EXPECT_EQ(s.controller.kind, "smc");
+  EXPECT_EQ(controller_kind(s.controller.kind).compensator, CompensatorKind::kNone);
   EXPECT_EQ(controller_name(s), "smc");
   select_controller(s, "smc-oracle");
-  EXPECT_EQ(s.controller.compensator, CompensatorKind::kOracle);
+  EXPECT_EQ(controller_kind(s.controller.kind).compensator, CompensatorKind::kOracle);
   EXPECT_EQ(controller_name(s), "smc-oracle");
-  EXPECT_EQ(controller_names(), (std::vector<std::string>{"smc", "smc-gp", "smc-oracle"}));
-  EXPECT_THROW(select_controller(s, "pid"), FieldError);
+  EXPECT_EQ(controller_names(), (std::vector<std::string>{"smc", "smc-gp", "smc-oracle", "p-ff", "pid-ff"}));
+  try {
+    select_controller(s, "pid");
+    FAIL() << "no throw";
+  } catch (const FieldError& e) {
+    EXPECT_EQ(e.field(), "controller.kind");
+    EXPECT_NE(std::string(e.what()).find("pid-ff"), std::string::npos) << e.what();  // listed (or suggested)
+  }
+}
+
+// Files written before controller.kind keep loading: compensator = X reads as the kind.
+TEST(ControllerTable, LegacyCompensatorKeyReadsAsTheKind) {
+  for (const auto& [legacy, kind] : {std::pair{"none", "smc"}, {"gp", "smc-gp"}, {"oracle", "smc-oracle"}}) {
+    Scenario s;
+    apply_toml(s, std::string("[controller]\ncompensator = \"") + legacy + "\"\n", "old.toml");
+    EXPECT_EQ(s.controller.kind, kind);
+  }
+  Scenario s;
+  EXPECT_THROW(apply_toml(s, "[controller]\ncompensator = \"gp\"\nkind = \"p-ff\"\n", "both.toml"), ConfigError);
 }
 
 // The TOML loader locates a mode error at its line, through the table's message.

@@ -8,7 +8,8 @@
 
 namespace ehagp {
 
-// controller.compensator: the d_hat of eq. (12).
+// The d_hat of eq. (12), chosen by controller.kind (smc, smc-gp, smc-oracle); its names
+// are the legacy values of controller.compensator, still read from older files.
 enum class CompensatorKind {
   kNone,    // "none": plain SMC with the constant kappa
   kGp,      // "gp": the online GP (the paper)
@@ -39,5 +40,15 @@ enum class GpPriorMean {
   kHeldInput,  // "held-input": mu = -b_hat u[k-1], so the GP learns jerk - f_hat
 };
 std::span<const Named<GpPriorMean>> mode_names(GpPriorMean) noexcept;
+
+// p_ff.feedforward, pid_ff.feedforward: the reference feed-forward of the servo loops
+// (servo_controller.hpp), terms of the model inverse w = (x_d''' + a2 x_d'' + a1 x_d' + a0 x_d) / b.
+enum class ServoFeedforward {
+  kNone,          // "none": feedback only
+  kVelocity,      // "velocity": a1 x_d' / b, the classic velocity feed-forward A_p x_d' / k_q
+  kAcceleration,  // "acceleration": + a2 x_d'' / b
+  kModel,         // "model": the whole model inverse, + (x_d''' + a0 x_d) / b
+};
+std::span<const Named<ServoFeedforward>> mode_names(ServoFeedforward) noexcept;
 
 }  // namespace ehagp

@@ -50,7 +50,7 @@ template <class M, class Visitor>
 void visit_metrics(M& m, Visitor&& v) {
   using F = FieldFormat;
   v(FieldSpec{.name = "scenario", .format = F::kText, .doc = "name of the scenario run"}, m.scenario);
-  v(FieldSpec{.name = "controller", .format = F::kText, .doc = "smc | smc-gp | smc-oracle"}, m.controller);
+  v(FieldSpec{.name = "controller", .format = F::kText, .doc = "the controller kind (ehagp schema --json: controller_kinds)"}, m.controller);
   v(FieldSpec{.name = "rms_error_m", .unit = "m", .doc = "RMS of e = x - x_d (true position)", .label = "RMS e",
               .shown_unit = "mm", .shown_scale = 1e3},
     m.rms_error_m);
@@ -69,13 +69,14 @@ void visit_metrics(M& m, Visitor&& v) {
               .doc = "total variation of u: the sum over the ticks of |u_k - u_(k-1)|", .label = "TV u", .shown_unit = "V"},
     m.total_variation_u_V);
   v(FieldSpec{.name = "rms_disturbance_error", .unit = "m/s^3",
-              .doc = "RMS over the ticks of d_hat - d_true: the compensator's estimate minus the true lumped disturbance",
+              .doc = "RMS over the ticks of d_hat - d_true: the compensator's estimate minus the true lumped disturbance; "
+                     "null for a law without one",
               .label = "RMS d_hat - d", .shown_unit = "m/s^3"},
     m.rms_disturbance_error);
-  v(FieldSpec{.name = "two_sigma_coverage", .unit = "1", .doc = "share of ticks with |d_true - d_hat| <= 2 sigma_d",
+  v(FieldSpec{.name = "two_sigma_coverage", .unit = "1", .doc = "share of ticks with |d_true - d_hat| <= 2 sigma_d; null for a law without a compensator",
               .label = "2 sigma coverage"},
     m.two_sigma_coverage);
-  v(FieldSpec{.name = "max_kappa", .unit = "m/s^3", .doc = "max of the switching gain kappa_k"}, m.max_kappa);
+  v(FieldSpec{.name = "max_kappa", .unit = "m/s^3", .doc = "max of the switching gain kappa_k; null for a law without one"}, m.max_kappa);
   v(FieldSpec{.name = "sqrt_clamps", .unit = "1", .format = F::kCount, .doc = "ticks the plant clamped sqrt(Ps - sgn PL)"},
     m.sqrt_clamps);
   v(FieldSpec{.name = "gp_repairs", .unit = "1", .format = F::kCount, .doc = "ticks whose GP pair was repaired or rejected"},
@@ -111,6 +112,8 @@ class MetricsAccumulator final : public TickSink {
   std::uint64_t rows_ = 0;
   std::uint64_t late_ = 0;     // rows after t = 5 s
   std::uint64_t covered_ = 0;  // rows with |d_hat - d_true| <= 2 sigma_d
+  std::uint64_t estimated_ = 0;   // rows with a finite d_hat - d_true (a law with a compensator)
+  std::uint64_t with_kappa_ = 0;  // rows with a switching gain
   double sum_e2_ = 0.0, sum_e2_late_ = 0.0, sum_u2_ = 0.0, sum_dd2_ = 0.0;
   double max_abs_e_ = 0.0, max_abs_u_ = 0.0, max_kappa_ = 0.0;
   double itae_ = 0.0, total_variation_u_ = 0.0;

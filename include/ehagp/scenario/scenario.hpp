@@ -32,11 +32,9 @@ struct Scenario {
 Scenario builtin_scenario(const std::string& name);
 std::vector<std::string> builtin_scenario_names();
 
-// The controller names of the CLI, one name table for CompensatorKind:
-// "smc" (kNone), "smc-gp" (kGp), "smc-oracle" (kOracle).
-std::span<const Named<CompensatorKind>> controller_table() noexcept;
-std::vector<std::string> controller_names();  // the names of controller_table(), in order
-// Sets scenario.controller.compensator; throws FieldError (field "controller") on an unknown name.
+// The controller kinds' names (control/controller_kinds.hpp), in the table's order.
+std::vector<std::string> controller_names();
+// Sets scenario.controller.kind; throws FieldError (field "controller.kind") on an unknown name.
 void select_controller(Scenario& scenario, const std::string& controller_name);
 std::string controller_name(const Scenario& scenario);
 

@@ -87,22 +87,25 @@ void visit_scenario_fields(Scenario& s, Visitor&& v) {
 
   ControllerParams& c = s.controller;
   SmcParams& smc = c.smc;
-  v("controller", "compensator", c.compensator, "none (plain SMC) | gp (the paper) | oracle (true d, comparison only)");
+  v("controller", "kind", c.kind,
+    "smc (plain SMC) | smc-gp (the paper) | smc-oracle (true d, simulator only) | p-ff | pid-ff (servo loops, "
+    "[p_ff], [pid_ff]); ehagp schema --json lists what each reads");
   v("controller", "label", c.label, "GP label: estimate-difference | jerk-differentiator | oracle");
   v("controller", "lambda", smc.lambda, "lambda of eq. (10), 1/s, > 0");
   v("controller", "phi", smc.phi, "boundary layer of sat(s/phi), m/s^2, > 0");
   v("controller", "eta", smc.eta, "eta of Algorithm 1, m/s^3, >= 0");
   v("controller", "b_hat", smc.b_hat, "b_hat of eq. (12), m/(s^3 V), finite and non-zero");
   v("controller", "f_hat", smc.f_hat, "f_hat of eq. (12), m/s^3");
-  v("controller", "kappa", smc.kappa, "constant kappa of plain SMC (compensator = none), m/s^3, >= 0");
+  v("controller", "kappa", smc.kappa, "constant kappa of plain SMC (kind = smc), m/s^3, >= 0");
   v("controller", "boundary_layer", smc.boundary_layer,
     "fixed (the paper) | sampled: phi_k = max(phi, kappa_k Tc) | bandwidth: phi_k = max(phi, kappa_k / sliding_bandwidth_rad_s)");
   v("controller", "sliding_bandwidth_rad_s", smc.sliding_bandwidth_rad_s,
     "omega_s of the bandwidth boundary layer (largest kappa/phi), rad/s, > 0");
-  v("controller", "u_max_V", smc.u_max_V, "saturation of u, V, >= 0 (0 = off)");
+  v("controller", "u_max_V", smc.u_max_V, "saturation of u (every kind), V, >= 0 (0 = off)");
   v("controller", "nominal_model", c.nominal_model,
     "true: f_hat = -a^T x_hat and b_hat from [nominal] (replace f_hat, b_hat); the GP learns the residual");
   visit_plant_fields("nominal", c.nominal, v);
+  visit_law_fields(c, v);
 
   for (auto [section, d] : {std::pair<const char*, DifferentiatorParams*>{"differentiator", &c.differentiator},
                             std::pair<const char*, DifferentiatorParams*>{"jerk_differentiator", &c.jerk_differentiator}}) {

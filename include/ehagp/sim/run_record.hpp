@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "ehagp/common/field_spec.hpp"
-#include "ehagp/control/controller.hpp"
+#include "ehagp/control/control_law.hpp"
 #include "ehagp/plant/state.hpp"
 
 namespace ehagp {
@@ -43,18 +43,18 @@ void visit_log_row(const TickRecord& r, Visitor&& v) {
   v(FieldSpec{.name = "xd_ddot", .unit = "m/s^2", .doc = "reference acceleration x_d''"}, c.ref.acceleration);
   v(FieldSpec{.name = "xd_dddot", .unit = "m/s^3", .doc = "reference jerk x_d'''"}, c.ref.jerk);
   v(FieldSpec{.name = "e", .unit = "m", .doc = "tracking error x - x_d (true position)"}, r.x[0] - c.ref.position);
-  v(FieldSpec{.name = "s", .unit = "m/s^2", .doc = "sliding variable, eq. (10)"}, c.s);
+  v(FieldSpec{.name = "s", .unit = "m/s^2", .doc = "sliding variable, eq. (10); empty for a law without one"}, c.smc.s);
   v(FieldSpec{.name = "u", .unit = "V", .doc = "control voltage applied (after saturation)"}, c.u);
-  v(FieldSpec{.name = "d_hat", .unit = "m/s^3", .doc = "compensator mean"}, c.d_hat);
-  v(FieldSpec{.name = "sigma_d", .unit = "m/s^3", .doc = "compensator standard deviation"}, c.sigma_d);
-  v(FieldSpec{.name = "d_true", .unit = "m/s^3", .doc = "true d of eq. (11) at (x, u)"}, r.d_true);
+  v(FieldSpec{.name = "d_hat", .unit = "m/s^3", .doc = "compensator mean; empty for a law without one"}, c.smc.d_hat);
+  v(FieldSpec{.name = "sigma_d", .unit = "m/s^3", .doc = "compensator standard deviation; empty for a law without one"}, c.smc.sigma_d);
+  v(FieldSpec{.name = "d_true", .unit = "m/s^3", .doc = "true d of eq. (11) at (x, u); empty for a law without f_hat, b_hat"}, r.d_true);
   v(FieldSpec{.name = "label", .unit = "m/s^3",
               .doc = "d observed over the previous period (Algorithm 1 line 16); empty on row 0"},
-    c.label);
-  v(FieldSpec{.name = "kappa", .unit = "m/s^3", .doc = "switching gain, Algorithm 1 line 12"}, c.kappa);
-  v(FieldSpec{.name = "phi", .unit = "m/s^2", .doc = "boundary layer used this tick"}, c.phi);
+    c.smc.label);
+  v(FieldSpec{.name = "kappa", .unit = "m/s^3", .doc = "switching gain, Algorithm 1 line 12; empty for a law without one"}, c.smc.kappa);
+  v(FieldSpec{.name = "phi", .unit = "m/s^2", .doc = "boundary layer used this tick; empty for a law without one"}, c.smc.phi);
   v(FieldSpec{.name = "flags", .unit = "1", .format = FieldFormat::kCount,
-              .doc = "bits: 1 saturated, 2 GP repair, 4 no oracle, 256 sqrt clamp, 512 diverged"},
+              .doc = "bits: 1 saturated, 2 GP repair, 4 no oracle, 8 jitter, 16 no reference, 32 bad sample, 256 sqrt clamp, 512 diverged"},
     r.flags);
 }
 

@@ -1,6 +1,6 @@
 #pragma once
 // The local search of `ehagp tune` (docs/tune.md): a coordinate search on the
-// knob lattice of knobs.hpp from the first guess. Each knob in turn is moved up,
+// knob lattice of knobs.hpp from the first guess, for the first guess's controller.kind. Each knob in turn is moved up,
 // then down, by the current step; a move is kept only when it lowers the cost
 // (so the result is never worse than the first guess on the mismatch set); after
 // a pass without a kept move the step halves (4, 2, 1 lattice positions: x2,
