@@ -2,14 +2,18 @@
 
 #include <pybind11/stl.h>
 
-#include <cmath>
+#include <functional>
+#include <span>
 #include <sstream>
+#include <string>
 
 #include "bindings.hpp"
 #include "ehagp/common/name_table.hpp"
+#include "ehagp/common/text.hpp"
 #include "ehagp/control/gp_features.hpp"
 #include "ehagp/gp/hyperparameter_fit.hpp"
 #include "ehagp/gp/online_gp.hpp"
+#include "ehagp/gp/shared_online_gp.hpp"
 #include "ehagp/io/errors.hpp"
 #include "ehagp/io/log_table.hpp"
 #include "ehagp/io/logged_training_set.hpp"
@@ -31,6 +35,29 @@ const char* add_result_name(GpAddResult r) {
   return "unknown";
 }
 
+// f(OnlineGp&) under the GP's mutex, waited for without the GIL.
+template <class F>
+auto locked(SharedOnlineGp& gp, F&& f) {
+  py::gil_scoped_release release;
+  return gp.with([&](OnlineGp& g) { return std::invoke(f, g); });
+}
+
+// Above about this many multiply-adds (rows x capacity x (capacity + dim), a few ms), predict
+// runs on a worker thread while this one watches for Ctrl-C; below, the thread would cost more.
+constexpr double kInlinePredictWork = 4.0e6;
+
+std::string shape_text(const py::array& a) {
+  std::string s = "(";
+  for (py::ssize_t i = 0; i < a.ndim(); ++i) s += (i > 0 ? ", " : "") + std::to_string(a.shape(i));
+  return s + (a.ndim() == 1 ? ",)" : ")");
+}
+
+std::string values_text(std::span<const double> x) {
+  std::string s = "[";
+  for (std::size_t i = 0; i < x.size(); ++i) s += (i > 0 ? ", " : "") + shortest_double(x[i]);
+  return s + "]";
+}
+
 py::dict hyper_dict(const GpHyperparameters& h) {
   py::dict d;
   d["noise_std"] = h.noise_std;
@@ -42,49 +69,72 @@ py::dict hyper_dict(const GpHyperparameters& h) {
 }  // namespace
 
 void bind_gp(py::module_& m) {
-  py::class_<OnlineGp>(m, "OnlineGp")
+  // Python threads share one OnlineGp: every call goes through SharedOnlineGp's mutex, and
+  // the mutex is only ever awaited without the GIL (else a thread holding it could wait for
+  // the GIL held by a thread waiting for it).
+  py::class_<SharedOnlineGp>(m, "OnlineGp")
       .def(py::init([](std::size_t dim, std::size_t window, double noise_std, double signal_std,
                        const std::vector<double>& lengthscales, const std::string& policy, double prior_mean) {
-             return std::make_unique<OnlineGp>(dim, window, GpHyperparameters{noise_std, signal_std, lengthscales},
-                                               make_window_policy(parse_mode<WindowPolicyKind>("policy", policy)),
-                                               PriorMean::constant(prior_mean));
+             return std::make_unique<SharedOnlineGp>(
+                 dim, window, GpHyperparameters{noise_std, signal_std, lengthscales},
+                 make_window_policy(parse_mode<WindowPolicyKind>("policy", policy)), PriorMean::constant(prior_mean));
            }),
            py::arg("dim"), py::arg("window"), py::arg("noise_std"), py::arg("signal_std"), py::arg("lengthscales"),
            py::arg("policy"), py::arg("prior_mean"))
       .def("add",
-           [](OnlineGp& gp, const DoubleArray& x, double y) {
-             return add_result_name(gp.add(std::span<const double>(x.data(), static_cast<std::size_t>(x.size())), y));
+           [](SharedOnlineGp& gp, const DoubleArray& x, double y) {
+             const std::size_t d = gp.input_dim();
+             if (x.ndim() > 1 || static_cast<std::size_t>(x.size()) != d) {
+               throw py::value_error("add: x must hold " + std::to_string(d) + " value" + (d == 1 ? "" : "s") +
+                                     " (shape (" + std::to_string(d) + ",)), got shape " + shape_text(x));
+             }
+             const std::span<const double> values(x.data(), d);
+             GpAddResult r{};
+             {
+               py::gil_scoped_release release;
+               r = gp.add(values, y);
+             }
+             if (r == GpAddResult::kRejectedNonFinite) {
+               throw py::value_error("add: x and y must be finite, got x = " + values_text(values) +
+                                     ", y = " + shortest_double(y) + " (the GP is unchanged)");
+             }
+             return add_result_name(r);
            },
            py::arg("x"), py::arg("y"))
       .def("predict",
-           [](OnlineGp& gp, const DoubleArray& X) {
+           [](SharedOnlineGp& gp, const DoubleArray& X) {
              const std::size_t d = gp.input_dim();
              if (X.ndim() > 2 || (X.ndim() == 2 && static_cast<std::size_t>(X.shape(1)) != d) ||
                  (X.ndim() < 2 && d != 1 && static_cast<std::size_t>(X.size()) != d)) {
-               throw std::invalid_argument("predict: X must have rows of " + std::to_string(d) +
-                                           " values (an array of shape (n, " + std::to_string(d) + "))");
+               throw py::value_error("predict: X must have rows of " + std::to_string(d) +
+                                     " values (an array of shape (n, " + std::to_string(d) + ")), got shape " +
+                                     shape_text(X));
              }
              const std::size_t rows = static_cast<std::size_t>(X.size()) / d;
              std::vector<double> mean(rows), std(rows);
-             {
+             const std::span<const double> queries(X.data(), rows * d);
+             const auto predict = [&](const std::atomic<bool>* stop) { return gp.predict(queries, mean, std, stop); };
+             if (static_cast<double>(rows) * static_cast<double>(gp.capacity() * (gp.capacity() + d)) <
+                 kInlinePredictWork) {
                py::gil_scoped_release release;
-               for (std::size_t i = 0; i < rows; ++i) {
-                 const GpPrediction p = gp.predict(std::span<const double>(X.data() + i * d, d));
-                 mean[i] = p.mean;
-                 std[i] = std::sqrt(p.latent_variance);
-               }
+               predict(nullptr);
+             } else {
+               call_interruptible(predict);  // Ctrl-C: KeyboardInterrupt within 20 ms
              }
              return py::make_tuple(as_array(std::move(mean)), as_array(std::move(std)));
            },
            py::arg("X"))
-      .def_property_readonly("size", &OnlineGp::size)
-      .def_property_readonly("capacity", &OnlineGp::capacity)
-      .def_property_readonly("dim", &OnlineGp::input_dim)
-      .def_property_readonly("policy", [](const OnlineGp& gp) { return std::string(gp.policy().name()); })
-      .def("clear", &OnlineGp::clear)
-      .def("check_consistency", &OnlineGp::check_consistency)
-      .def_property_readonly("diagnostics", [](const OnlineGp& gp) {
-        const GpDiagnostics& g = gp.diagnostics();
+      .def_property_readonly("size", [](SharedOnlineGp& gp) { return locked(gp, &OnlineGp::size); })
+      .def_property_readonly("capacity", &SharedOnlineGp::capacity)
+      .def_property_readonly("dim", &SharedOnlineGp::input_dim)
+      .def_property_readonly("policy",
+                             [](SharedOnlineGp& gp) {
+                               return locked(gp, [](OnlineGp& g) { return std::string(g.policy().name()); });
+                             })
+      .def("clear", [](SharedOnlineGp& gp) { locked(gp, &OnlineGp::clear); })
+      .def("check_consistency", [](SharedOnlineGp& gp) { return locked(gp, &OnlineGp::check_consistency); })
+      .def_property_readonly("diagnostics", [](SharedOnlineGp& gp) {
+        const GpDiagnostics g = locked(gp, [](OnlineGp& o) { return o.diagnostics(); });
         py::dict d;
         d["added"] = g.added;
         d["evicted"] = g.evicted;

@@ -88,7 +88,20 @@ def test_predict_is_vectorized_and_checks_shapes():
     assert single.shape == (1,) and single[0] == mean[0]
     with pytest.raises(ValueError, match="rows of 2 values"):
         gp.predict(np.zeros((3, 3)))
-    assert gp.add([math.nan, 0.0], 1.0) == "rejected-non-finite"
+
+
+def test_add_raises_value_error_on_wrong_shape_and_non_finite_values():
+    gp = ehagp.OnlineGp(2, 10, (0.1, 1.0, [1.0, 1.0]))
+    for x in ([1.0], [1.0, 2.0, 3.0], np.zeros((1, 2)), 5.0):
+        with pytest.raises(ValueError, match=r"add: x must hold 2 values \(shape \(2,\)\), got shape"):
+            gp.add(x, 1.0)
+    for x, y in (([math.nan, 0.0], 1.0), ([0.0, math.inf], 1.0), ([0.0, 0.0], math.nan), ([0.0, 0.0], -math.inf)):
+        with pytest.raises(ValueError, match="add: x and y must be finite"):
+            gp.add(x, y)
+    assert gp.size == 0
+    assert gp.add([0.0, 0.0], 1.0) == "added" and gp.size == 1
+    with pytest.raises(ValueError, match=r"got shape \(3, 3\)"):
+        gp.predict(np.zeros((3, 3)))
 
 
 def test_bad_hyperparameters_and_policy_name_the_field():
