@@ -27,7 +27,7 @@ from . import _ehagp
 
 __all__ = [
     "Scenario", "scenario", "scenario_names", "controller_names", "run", "compare", "simulate", "params",
-    "RunResult", "Columns", "SmcController", "ControlOutput", "OnlineGp", "fit_gp", "sweep", "SweepResult",
+    "RunResult", "Columns", "DivergedError", "SmcController", "ControlOutput", "OnlineGp", "fit_gp", "sweep", "SweepResult",
     "log_columns",
 ]
 
@@ -233,15 +233,30 @@ def compare(scenario: Scenario | str = "cobem2019-tuned", controllers=("smc", "s
     return {c: run(base, c) for c in controllers}
 
 
+class DivergedError(RuntimeError):
+    """A replay crossed a [divergence] bound (where `ehagp simulate` exits 3). The message is
+    the CLI's; .columns holds every row computed, the last one the step that crossed it."""
+
+    def __init__(self, message: str, columns: "Columns"):
+        super().__init__(message)
+        self.columns = columns
+
+
 def simulate(t, u, plant: Scenario | str = "cobem2019") -> Columns:
     """Open-loop replay (ehagp simulate): u (V) held from each t (s) to the next, through the
     plant of a scenario at its simulation.sim_rate_hz, from rest at t[0].
 
     Returns Columns t (s), x (m), xdot (m/s), xddot (m/s^2), u (V), PL (Pa), xv (m),
-    one row per plant step, and sqrt_clamps (count). ValueError for times that do not increase.
+    one row per plant step, and sqrt_clamps (count). The CLI's checks of U.csv, before
+    anything runs: ValueError for a non-finite t or u, or times that do not increase.
+    DivergedError (with the rows, .columns) when the plant crosses a [divergence] bound.
     """
     d = _ehagp.simulate(_as_scenario(plant)._core, np.asarray(t, dtype=float), np.asarray(u, dtype=float))
-    return Columns(d)
+    diverged = d.pop("diverged")
+    columns = Columns(d)
+    if diverged is not None:
+        raise DivergedError(diverged, columns)
+    return columns
 
 
 def params(plant: Scenario | str = "cobem2019") -> dict:

@@ -3,10 +3,12 @@
 #include <pybind11/stl.h>
 
 #include <array>
+#include <cmath>
 #include <sstream>
 #include <string>
 
 #include "bindings.hpp"
+#include "ehagp/common/text.hpp"
 #include "ehagp/io/errors.hpp"
 #include "ehagp/io/run_output.hpp"
 #include "ehagp/plant/eha_plant.hpp"
@@ -77,6 +79,33 @@ class ArrayVoltageSource final : public VoltageSource {
   std::size_t i_ = 0;
 };
 
+// The checks `ehagp simulate` makes on U.csv before it writes anything (CsvVoltageSource):
+// every t and u finite, t increasing; the row named by its index instead of file:line.
+void check_voltage_arrays(const double* t, const double* u, std::size_t n) {
+  for (std::size_t i = 0; i < n; ++i) {
+    for (const auto& [name, v] : {std::pair{"t", t[i]}, std::pair{"u", u[i]}}) {
+      if (!std::isfinite(v)) {
+        throw InputError(std::string("simulate: ") + name + "[" + std::to_string(i) + "] = " + shortest_double(v) +
+                         " is not allowed: it must be finite");
+      }
+    }
+    if (i > 0 && !(t[i] > t[i - 1])) {
+      std::ostringstream os;
+      os.precision(17);
+      os << "simulate: t[" << i << "] = " << t[i] << " s does not increase (previous row: t = " << t[i - 1] << " s)";
+      throw InputError(os.str());
+    }
+  }
+}
+
+// As `ehagp simulate` reports a divergence (then exits 3).
+std::string divergence_message(const OpenLoopSummary& s) {
+  std::ostringstream os;
+  os << "simulate: diverged at t = " << s.diverged_time_s << " s: " << s.diverged_reason
+     << " (the last row is that step)";
+  return os.str();
+}
+
 using DoubleArray = py::array_t<double, py::array::c_style | py::array::forcecast>;
 
 }  // namespace
@@ -101,6 +130,7 @@ void bind_run(py::module_& m) {
                              std::to_string(t.size()) + " and " + std::to_string(u.size()) + " values)");
           }
           scenario.validate();
+          check_voltage_arrays(t.data(), u.data(), static_cast<std::size_t>(t.shape(0)));
           const EhaPlant plant(scenario.plant);
           ArrayVoltageSource source(t.data(), u.data(), static_cast<std::size_t>(t.shape(0)));
           ReplayColumns out = call_interruptible([&](const std::atomic<bool>* stop) {
@@ -129,11 +159,13 @@ void bind_run(py::module_& m) {
           d["PL"] = as_array(std::move(out.load_pressure));
           d["xv"] = as_array(std::move(out.spool));
           d["sqrt_clamps"] = out.summary.sqrt_clamps;
+          d["diverged"] = out.summary.diverged ? py::cast(divergence_message(out.summary)) : py::none();
           return d;
         },
         py::arg("scenario"), py::arg("t"), py::arg("u"),
         "Open-loop replay of u (V) held from each t (s) to the next, through the scenario's plant "
-        "(ehagp simulate): columns t, x, xdot, xddot, u, PL, xv, one row per plant step.");
+        "(ehagp simulate): columns t, x, xdot, xddot, u, PL, xv, one row per plant step; sqrt_clamps; diverged: "
+        "None, or the CLI's message when a [divergence] bound was crossed (the last row is that step).");
 }
 
 }  // namespace ehagp::python
