@@ -22,6 +22,7 @@
 #include "ehagp/io/atomic_file.hpp"
 #include "ehagp/io/config_file.hpp"
 #include "ehagp/io/errors.hpp"
+#include "ehagp/io/fit_warnings.hpp"
 #include "ehagp/io/log_table.hpp"
 #include "ehagp/io/logged_training_set.hpp"
 #include "ehagp/common/text.hpp"
@@ -187,35 +188,14 @@ std::string snippet(const FitGpOptions& o, GpPriorMean prior_mean, const GpFitRe
   return os.str();
 }
 
-// Share of the labels' variance a straight line in u[k-1] explains (the squared correlation), or NaN.
-double held_input_share(const LoggedGpPairs& pairs) {
-  double n = 0, sl = 0, su = 0, sll = 0, suu = 0, slu = 0;
-  for (Eigen::Index i = 0; i < pairs.labels.size(); ++i) {
-    const double l = pairs.labels(i), u = pairs.held_u(i);
-    if (!std::isfinite(l) || !std::isfinite(u)) continue;
-    n += 1, sl += l, su += u, sll += l * l, suu += u * u, slu += l * u;
-  }
-  const double vl = sll - sl * sl / n, vu = suu - su * su / n, c = slu - sl * su / n;
-  return n > 1 && vl > 0 && vu > 0 ? c * c / (vl * vu) : NAN;
-}
-
-// The warning of a fit that explains little (sigma_eps >= sigma_f), with the held-input advice
-// when the run's prior mean is zero and the labels follow u[k-1].
+// fit_warnings on stderr, in the CLI's words.
 std::string useless_fit_warning(const GpHyperparameters& hp, const LoggedGpPairs& pairs, bool held) {
-  if (hp.noise_std < hp.signal_std) return "";
-  const double share = hp.signal_std * hp.signal_std / (hp.signal_std * hp.signal_std + hp.noise_std * hp.noise_std);
-  std::ostringstream os;
-  os << "fit-gp: warning: the fit explains little: noise_std = " << significant(hp.noise_std, 4)
-     << " >= signal_std = " << significant(hp.signal_std, 4) << " (the GP's share of the label variance, "
-     << "sigma_f^2 / (sigma_f^2 + sigma_eps^2), is " << fixed(100.0 * share, 1)
-     << " %): the GP would mostly average noise, and these values can make tracking worse (try --check)\n";
-  const double u_share = held_input_share(pairs);
-  if (!held && std::isfinite(u_share) && u_share >= 0.5) {
-    os << "fit-gp: the labels are dominated by b_hat u[k-1] (a line in u[k-1] explains " << fixed(100.0 * u_share, 1)
-       << " % of their variance): fit what the input does not explain with --prior-mean held-input, and run with "
-          "--set gp.prior_mean=held-input\n";
-  }
-  return os.str();
+  const FitWarnings w =
+      fit_warnings(hp, pairs, held, {" (try --check)", "--prior-mean held-input", "--set gp.prior_mean=held-input"});
+  std::string text;
+  if (!w.explains_little.empty()) text += "fit-gp: warning: " + w.explains_little + "\n";
+  if (!w.held_input_advice.empty()) text += "fit-gp: " + w.held_input_advice + "\n";
+  return text;
 }
 
 // Progress on stderr, at most one line a second (the first after a second).

@@ -20,6 +20,7 @@ import numbers
 import os
 import sys
 import tomllib
+import warnings
 
 import numpy as np
 
@@ -27,7 +28,7 @@ from . import _ehagp
 
 __all__ = [
     "Scenario", "scenario", "scenario_names", "controller_names", "run", "compare", "simulate", "params",
-    "RunResult", "Columns", "DivergedError", "SmcController", "ControlOutput", "OnlineGp", "fit_gp", "sweep", "SweepResult",
+    "RunResult", "Columns", "DivergedError", "SmcController", "ControlOutput", "OnlineGp", "fit_gp", "FitWarning", "sweep", "SweepResult",
     "log_columns",
 ]
 
@@ -324,20 +325,71 @@ def _log_text(log) -> tuple[str, str]:
         raise ValueError(f"{path}: cannot read the log: {e.strerror}") from None
 
 
+class FitWarning(UserWarning):
+    """fit_gp's warnings, the text of `ehagp fit-gp`'s: the fit explains little (noise_std >=
+    signal_std), with the held-input advice when the labels follow u[k-1]."""
+
+
+def _run_gp_prior(log) -> tuple[str, float] | None:
+    """The run's gp.prior_mean and b_hat, as `ehagp fit-gp` takes them: from a RunResult's
+    scenario, or from the config.toml beside a log.csv (None when there is none)."""
+    if isinstance(log, RunResult):
+        s = log.scenario
+    else:
+        config = os.path.join(os.path.dirname(os.fspath(log)), "config.toml")
+        if not os.path.isfile(config):
+            return None
+        s = scenario(config)
+    return s.get("gp.prior_mean"), SmcController(s).b_hat
+
+
+def _fit_progress_printer(progress):
+    if callable(progress):
+        return progress
+    if not progress:
+        return None
+
+    def show(done, total, elapsed_s):
+        sys.stderr.write(f"fit_gp: {done} of {total} searches done, {elapsed_s:.1f} s\n")
+        sys.stderr.flush()
+    return show
+
+
 def fit_gp(log, features=("s",), scales=None, max_points: int = 1000, restarts: int = 5, seed: int = 1,
-           ard: bool = True, screening_points: int = 300, prior_mean: str = "zero", b_hat: float = 0.0) -> dict:
+           ard: bool = True, screening_points: int = 300, prior_mean: str | None = None, b_hat: float | None = None,
+           progress=None) -> dict:
     """GP hyperparameters by maximum marginal likelihood over the pairs a run trained on
     (ehagp fit-gp): log is a log.csv path or a RunResult. Features are scaled by 1/std
-    (or `scales`), at most max_points pairs evenly spaced in time are used; prior_mean
-    "held-input" fits the targets label + b_hat u[k-1]. Returns noise_std, signal_std,
-    lengthscales (in scaled units), feature_scales, log_marginal_likelihood, converged.
+    (or `scales`), at most max_points pairs evenly spaced in time are used.
+
+    prior_mean and b_hat default, as the CLI's, to the run's: a RunResult's scenario, or the
+    config.toml beside the log (else "zero"); "held-input" fits the targets label + b_hat u[k-1].
+    A fit that explains little warns (FitWarning, the CLI's text). progress: True prints a line
+    after each search, a callable gets (done, total, elapsed_s). Returns noise_std, signal_std,
+    lengthscales (in scaled units), feature_scales, log_marginal_likelihood, converged, and the
+    prior_mean and b_hat used. Ctrl-C: KeyboardInterrupt at the end of the search under way.
     """
+    run_prior = _run_gp_prior(log) if prior_mean is None or b_hat is None else None
+    if prior_mean is None:
+        prior_mean = run_prior[0] if run_prior else "zero"
+    if b_hat is None:
+        b_hat = run_prior[1] if run_prior else 0.0
     if prior_mean not in ("zero", "held-input"):
         raise ValueError(f"prior_mean {prior_mean!r}: allowed zero | held-input")
+    held = prior_mean == "held-input"
+    if held and not (math.isfinite(b_hat) and b_hat != 0.0):
+        raise ValueError("prior_mean held-input needs the run's b_hat (finite, non-zero): b_hat=, a RunResult, "
+                         "or a config.toml beside the log")
     text, source = _log_text(log)
-    shift = float(b_hat) if prior_mean == "held-input" else 0.0
-    return _ehagp.fit_gp_log(text, source, list(features), [] if scales is None else [float(s) for s in scales],
-                             max_points, shift, ard, restarts, seed, screening_points)
+    fit = _ehagp.fit_gp_log(text, source, list(features), [] if scales is None else [float(s) for s in scales],
+                            max_points, float(b_hat) if held else 0.0, ard, restarts, seed, screening_points,
+                            _fit_progress_printer(progress))
+    explains_little, advice = fit.pop("warnings")
+    if explains_little:
+        warnings.warn("fit_gp: " + explains_little + (f"; {advice}" if advice else ""), FitWarning, stacklevel=2)
+    fit["prior_mean"] = prior_mean
+    fit["b_hat"] = float(b_hat)
+    return fit
 
 
 class SweepResult:

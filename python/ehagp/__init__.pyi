@@ -59,9 +59,12 @@ class OnlineGp(_ehagp.OnlineGp):
     def __init__(self, dim: int, window: int, hyper: dict[str, Any] | tuple[float, float, float | Sequence[float]] = ...,
                  policy: str = ..., prior_mean: float = ...) -> None: ...
 
+class FitWarning(UserWarning): ...
+
 def fit_gp(log: str | os.PathLike[str] | RunResult, features: Iterable[str] = ..., scales: Sequence[float] | None = ...,
            max_points: int = ..., restarts: int = ..., seed: int = ..., ard: bool = ..., screening_points: int = ...,
-           prior_mean: str = ..., b_hat: float = ...) -> dict[str, Any]: ...
+           prior_mean: str | None = ..., b_hat: float | None = ...,
+           progress: bool | Callable[[int, int, float], None] | None = ...) -> dict[str, Any]: ...
 
 class SweepResult:
     out_dir: str

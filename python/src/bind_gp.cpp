@@ -2,7 +2,10 @@
 
 #include <pybind11/stl.h>
 
+#include <chrono>
 #include <functional>
+#include <mutex>
+#include <optional>
 #include <span>
 #include <sstream>
 #include <string>
@@ -15,6 +18,7 @@
 #include "ehagp/gp/online_gp.hpp"
 #include "ehagp/gp/shared_online_gp.hpp"
 #include "ehagp/io/errors.hpp"
+#include "ehagp/io/fit_warnings.hpp"
 #include "ehagp/io/log_table.hpp"
 #include "ehagp/io/logged_training_set.hpp"
 
@@ -57,6 +61,14 @@ std::string values_text(std::span<const double> x) {
   for (std::size_t i = 0; i < x.size(); ++i) s += (i > 0 ? ", " : "") + shortest_double(x[i]);
   return s + "]";
 }
+
+struct FitProgressState {
+  std::mutex mutex;
+  GpFitProgress latest;
+  std::size_t reported = 0;
+};
+
+struct FitStopped {};  // thrown by the fit's progress callback to end it on Ctrl-C
 
 py::dict hyper_dict(const GpHyperparameters& h) {
   py::dict d;
@@ -148,7 +160,7 @@ void bind_gp(py::module_& m) {
   m.def("fit_gp_log",
         [](const std::string& text, const std::string& source, const std::vector<std::string>& feature_names,
            std::vector<double> scales, std::size_t max_points, double prior_shift, bool ard, std::size_t restarts,
-           std::uint64_t seed, std::size_t screening_points) {
+           std::uint64_t seed, std::size_t screening_points, const py::object& progress) {
           std::vector<GpFeature> features;
           try {
             for (const std::string& name : feature_names) features.push_back(parse_mode<GpFeature>("--features", name));
@@ -180,23 +192,60 @@ void bind_gp(py::module_& m) {
           options.restarts = restarts;
           options.seed = seed;
           options.screening_points = screening_points;
-          const GpFitResult fit =
-              call_interruptible([&](const std::atomic<bool>*) { return fit_hyperparameters(data, options); });
-          py::dict d = hyper_dict(fit.hyperparameters);
+          // Progress goes from the fit's thread to this one (progress(done, total, elapsed_s) with the GIL);
+          // a stop request ends the fit at the end of the search under way.
+          FitProgressState state;
+          const auto start = std::chrono::steady_clock::now();
+          const auto poll = [&] {
+            if (progress.is_none()) return;
+            GpFitProgress p;
+            {
+              const std::lock_guard lock(state.mutex);
+              if (state.latest.done == state.reported) return;
+              p = state.latest;
+              state.reported = p.done;
+            }
+            progress(p.done, p.total, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+          };
+          const std::optional<GpFitResult> fit = call_interruptible(
+              [&](const std::atomic<bool>* stop) -> std::optional<GpFitResult> {
+                options.progress = [&state, stop](const GpFitProgress& p) {
+                  {
+                    const std::lock_guard lock(state.mutex);
+                    state.latest = p;
+                  }
+                  if (stop->load()) throw FitStopped{};
+                };
+                try {
+                  return fit_hyperparameters(data, options);
+                } catch (const FitStopped&) {
+                  return std::nullopt;  // call_interruptible raises the KeyboardInterrupt
+                }
+              },
+              poll);
+          poll();
+          const FitWarnings warnings =
+              fit_warnings(fit->hyperparameters, pairs, prior_shift != 0.0,
+                           {"", "prior_mean=\"held-input\"", "gp__prior_mean=\"held-input\""});
+          py::dict d = hyper_dict(fit->hyperparameters);
           d["features"] = feature_names;
           d["feature_scales"] = scales;
           d["pairs"] = data.size();
-          d["log_marginal_likelihood"] = fit.log_marginal_likelihood;
-          d["converged"] = fit.converged;
-          d["iterations"] = fit.iterations;
-          d["lower"] = hyper_dict(fit.bounds.lower);
-          d["upper"] = hyper_dict(fit.bounds.upper);
+          d["log_marginal_likelihood"] = fit->log_marginal_likelihood;
+          d["converged"] = fit->converged;
+          d["iterations"] = fit->iterations;
+          d["lower"] = hyper_dict(fit->bounds.lower);
+          d["upper"] = hyper_dict(fit->bounds.upper);
+          d["warnings"] = std::vector<std::string>{warnings.explains_little, warnings.held_input_advice};
           return d;
         },
         py::arg("log_text"), py::arg("source"), py::arg("features"), py::arg("scales"), py::arg("max_points"),
         py::arg("prior_shift"), py::arg("ard"), py::arg("restarts"), py::arg("seed"), py::arg("screening_points"),
-        "Maximum marginal likelihood hyperparameters of the GP pairs of a log.csv text (ehagp fit-gp). "
-        "Ctrl-C is honoured when the fit returns (the fitter has no stop flag).");
+        py::arg("progress"),
+        "Maximum marginal likelihood hyperparameters of the GP pairs of a log.csv text (ehagp fit-gp); "
+        "warnings: [explains-little, held-input advice], each empty when it does not apply. "
+        "progress(done, total, elapsed_s) after each search, from this thread. Ctrl-C stops the fit at the "
+        "end of the search under way.");
 }
 
 }  // namespace ehagp::python

@@ -126,3 +126,53 @@ def test_fit_gp_equals_cli(tmp_path, cli):
         assert fit["signal_std"] == expected["signal_std"]
         assert fit["lengthscales"] == expected["lengthscales"]
         assert fit["feature_scales"] == expected["feature_scales"]
+
+
+@pytest.fixture(scope="module")
+def held_input_run(tmp_path_factory, cli):
+    """A run with gp.prior_mean = held-input written by the CLI (its folder holds config.toml)."""
+    out = tmp_path_factory.mktemp("held")
+    p = cli("run", "--scenario", "cobem2019-tuned", "--set", "gp.prior_mean=held-input",
+            "--set", "simulation.duration_s=10", "--out", out)
+    assert p.returncode == 0, p.stderr
+    return out
+
+
+FIT_ARGS = ("--features", "s,xdot", "--restarts", "2", "--max-points", "150")
+
+
+def cli_fit(cli, log, out, *extra):
+    p = cli("fit-gp", log, *FIT_ARGS, *extra, "--out", out)
+    assert p.returncode == 0, p.stderr
+    import tomllib
+    return tomllib.loads(out.read_text())["gp"], p.stderr
+
+
+def test_fit_gp_takes_the_prior_mean_and_b_hat_of_the_run_like_the_cli(held_input_run, cli, tmp_path):
+    expected, stderr = cli_fit(cli, held_input_run / "log.csv", tmp_path / "gp.toml")
+    assert "prior mean held-input, b_hat 380 from" in stderr and expected["prior_mean"] == "held-input"
+    s = ehagp.scenario(held_input_run / "config.toml")
+    for log in (held_input_run / "log.csv", str(held_input_run / "log.csv"), ehagp.run(s)):
+        with pytest.warns(ehagp.FitWarning):
+            fit = ehagp.fit_gp(log, features=["s", "xdot"], restarts=2, max_points=150)
+        assert (fit["prior_mean"], fit["b_hat"]) == ("held-input", 380.0)
+        for key in ("noise_std", "signal_std", "lengthscales", "feature_scales"):
+            assert fit[key] == expected[key], key
+    # Given explicitly, prior_mean wins over the run's, as --prior-mean does.
+    expected_zero, _ = cli_fit(cli, held_input_run / "log.csv", tmp_path / "gp0.toml", "--prior-mean", "zero")
+    fit = ehagp.fit_gp(held_input_run / "log.csv", features=["s", "xdot"], restarts=2, max_points=150,
+                       prior_mean="zero")
+    assert fit["noise_std"] == expected_zero["noise_std"] and fit["lengthscales"] == expected_zero["lengthscales"]
+
+
+def test_fit_gp_warns_with_the_cli_text_and_reports_progress(held_input_run, cli, tmp_path):
+    _, stderr = cli_fit(cli, held_input_run / "log.csv", tmp_path / "gp.toml")
+    cli_warning = next(line for line in stderr.splitlines() if line.startswith("fit-gp: warning: "))
+    calls = []
+    with pytest.warns(ehagp.FitWarning) as caught:
+        ehagp.fit_gp(held_input_run / "log.csv", features=["s", "xdot"], restarts=2, max_points=150,
+                     progress=lambda done, total, elapsed: calls.append((done, total, elapsed)))
+    [w] = caught
+    assert str(w.message) == "fit_gp: " + cli_warning.removeprefix("fit-gp: warning: ").removesuffix(" (try --check)")
+    assert [c[:2] for c in calls][-1] == (calls[-1][1], calls[-1][1]) and calls[-1][1] >= 2
+    assert all(b[0] > a[0] and b[2] >= a[2] for a, b in zip(calls, calls[1:]))
