@@ -79,9 +79,9 @@ def _assignments(overrides: dict) -> list[str]:
 class Scenario:
     """A scenario: plant, simulation, sensor, trajectory and controller settings.
 
-    Build one with ehagp.scenario(); change fields with .set("gp.window", 30)
-    (the keys of `ehagp config --dump`); every change is validated at once, a bad
-    value raises ValueError naming the field, as the CLI's --set does.
+    Build one with ehagp.scenario(). A Scenario is not changed in place: .set("gp.window", 30)
+    and .update(...) return a new one with the change (the keys of `ehagp config --dump`),
+    validated at once; a bad value raises ValueError naming the field, as the CLI's --set does.
     """
 
     __slots__ = ("_core",)
@@ -100,14 +100,16 @@ class Scenario:
         return self._core.controller
 
     def set(self, key: str, value) -> "Scenario":
-        """Sets one field, e.g. set("gp.window", 30); returns self. ValueError (the CLI's message) if invalid."""
-        self._core.apply(_assignments({key: value}))
-        return self
+        """A new scenario with one field changed, e.g. s.set("gp.window", 30); s itself is unchanged.
+        ValueError (the CLI's message) if invalid."""
+        return self.update({key: value})
 
     def update(self, overrides: dict | None = None, **kwargs) -> "Scenario":
-        """Sets several fields together (validated once); keys "gp.window" or gp__window=30. Returns self."""
-        self._core.apply(_assignments({**(overrides or {}), **kwargs}))
-        return self
+        """A new scenario with several fields changed together (validated once); keys "gp.window"
+        or gp__window=30; this one is unchanged. ValueError (the CLI's message) if invalid."""
+        s = self.copy()
+        s._core.apply(_assignments({**(overrides or {}), **kwargs}))
+        return s
 
     def get(self, key: str):
         """The value of a field, e.g. get("gp.window") -> 10 (as TOML reads it)."""
@@ -154,7 +156,7 @@ def scenario(name_or_path: str | os.PathLike | Scenario = "cobem2019-tuned", ove
     else:
         s = Scenario(_ehagp.resolve_scenario(os.fspath(name_or_path)))
     if overrides or kwargs:
-        s.update(overrides, **kwargs)
+        s = s.update(overrides, **kwargs)
     return s
 
 
@@ -170,6 +172,9 @@ class Columns(dict):
             return self[name]
         except KeyError:
             raise AttributeError(name) from None
+
+    def __dir__(self):  # the columns too, for dir() and tab completion
+        return sorted(set(super().__dir__()) | {k for k in self if k.isidentifier()})
 
     def to_pandas(self):
         """The columns as a pandas DataFrame (needs pandas)."""
@@ -192,6 +197,9 @@ class RunResult:
         if name in columns:
             return columns[name]
         raise AttributeError(name)
+
+    def __dir__(self):  # the log columns too, for dir() and tab completion
+        return sorted(set(super().__dir__()) | set(self.columns))
 
     def __getitem__(self, name):
         return self.columns[name]
@@ -216,9 +224,9 @@ def run(scenario: Scenario | str = "cobem2019-tuned", controller: str | None = N
     metrics["diverged"] True and its rows up to there. Releases the GIL; Ctrl-C
     stops it with KeyboardInterrupt. ValueError for an invalid scenario.
     """
-    s = _as_scenario(scenario).copy()
+    s = _as_scenario(scenario)
     if overrides:
-        s.update(overrides)
+        s = s.update(overrides)
     if controller is not None:
         s = s.with_controller(controller)
     text, columns = _ehagp.run(s._core)
@@ -228,9 +236,9 @@ def run(scenario: Scenario | str = "cobem2019-tuned", controller: str | None = N
 def compare(scenario: Scenario | str = "cobem2019-tuned", controllers=("smc", "smc-gp", "smc-oracle"),
             **overrides) -> dict[str, RunResult]:
     """The same scenario under each controller (ehagp compare): {controller: RunResult}."""
-    base = _as_scenario(scenario).copy()
+    base = _as_scenario(scenario)
     if overrides:
-        base.update(overrides)
+        base = base.update(overrides)
     return {c: run(base, c) for c in controllers}
 
 

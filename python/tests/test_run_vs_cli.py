@@ -69,3 +69,16 @@ def test_readme_number(source_dir):
     """The README shows what this prints."""
     rms = ehagp.run(ehagp.scenario("cobem2019-tuned")).metrics["rms_error_m"]
     assert repr(rms) in (source_dir / "README.md").read_text()
+
+
+def test_result_columns_are_in_dir_and_tab_completion():
+    import rlcompleter
+    r = ehagp.run("cobem2019-tuned", simulation__duration_s=0.5)
+    names = set(dir(r))
+    assert set(ehagp.log_columns()) <= names and {"metrics", "columns", "to_pandas"} <= names
+    assert set(ehagp.log_columns()) <= set(dir(r.columns))
+    completer = rlcompleter.Completer({"r": r})
+    assert completer.complete("r.d_h", 0) == "r.d_hat"
+    assert completer.complete("r.columns.sigma", 0) == "r.columns.sigma_d"
+    x = ehagp.simulate([0.0, 0.01], [1.0, 1.0])
+    assert {"t", "x", "xdot", "PL", "xv"} <= set(dir(x))

@@ -23,12 +23,14 @@ def test_to_toml_is_config_dump(cli):
 
 def test_set_get_and_overrides(cli):
     s = ehagp.scenario("cobem2019-tuned")
-    assert s.set("gp.window", 30) is s
-    assert s.get("gp.window") == 30
+    w30 = s.set("gp.window", 30)
+    assert w30 is not s and w30.get("gp.window") == 30
+    assert s.get("gp.window") == 10  # set returns a new scenario, s is unchanged
     with pytest.raises(ValueError, match="gp.feature_scales has 1 entries"):
         s.set("gp.features", ["s", "xdot"])  # validated at once: the scales must change with it
-    s.update({"gp.features": ["s", "xdot"], "gp.feature_scales": [1.0, 0.5]})
-    assert s.get("gp.features") == ["s", "xdot"] and s.get("gp.feature_scales") == [1.0, 0.5]
+    two = s.update({"gp.features": ["s", "xdot"], "gp.feature_scales": [1.0, 0.5]})
+    assert two.get("gp.features") == ["s", "xdot"] and two.get("gp.feature_scales") == [1.0, 0.5]
+    assert s.get("gp.features") == ["s"] and s.to_toml() == cli("config", "--dump", "--scenario", "cobem2019-tuned").stdout
     t = ehagp.scenario("cobem2019-tuned", gp__window=30, **{"sensor.noise_std_m": 1e-5, "scenario.name": "w30"})
     p = cli("config", "--dump", "--scenario", "cobem2019-tuned", "--set", "gp.window=30",
             "--set", "sensor.noise_std_m=1e-5", "--set", "scenario.name=w30")
