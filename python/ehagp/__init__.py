@@ -22,9 +22,16 @@ import sys
 import tomllib
 import warnings
 
-import numpy as np
+try:
+    import numpy as np
 
-from . import _ehagp
+    from . import _ehagp
+except ImportError as e:  # another interpreter than the one the module is built for
+    raise ImportError(
+        f"ehagp cannot load here ({e}): its compiled part is built for Debian's /usr/bin/python3 and its NumPy; "
+        f"this is {sys.executable} (Python {sys.version.split()[0]}). Run it with /usr/bin/python3, or install it "
+        "into a venv made with `/usr/bin/python3 -m venv --system-site-packages VENV` (pip install "
+        "--no-build-isolation . there; docs/python.md)") from e
 
 __all__ = [
     "Scenario", "scenario", "scenario_names", "controller_names", "run", "compare", "simulate", "params",
