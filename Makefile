@@ -24,11 +24,17 @@ test-sanitize: deps
 	@cmake --build --preset asan
 	@ctest --preset asan
 
-# The sweep's thread pool (jobs 1, 2, 3; resume; shards; interruption) under ThreadSanitizer.
+# Under ThreadSanitizer: the sweep's thread pool (jobs 1, 2, 3; resume; shards; interruption) and
+# SharedOnlineGp, the Python OnlineGp's serialization (concurrent predicts, add racing predicts).
+# Then the Python OnlineGp from threads against the release module (an uninstrumented interpreter
+# cannot host a TSan module: docs/reliability.md, Sanitizers).
 test-threads: deps
 	@cmake --preset tsan > /dev/null
 	@cmake --build --preset tsan
 	@TSAN_OPTIONS="halt_on_error=1 second_deadlock_stack=1" ctest --preset tsan
+	@cmake --preset release > /dev/null
+	@cmake --build --preset release --target _ehagp
+	@PYTHONPATH=build/release/python /usr/bin/python3 -m pytest -q -p no:cacheprovider python/tests/test_gp_threads.py
 
 # libFuzzer targets (clang, ASan + UBSan), FUZZ_SECONDS per target (default 60).
 fuzz: deps

@@ -358,14 +358,19 @@ def _run_gp_prior(log) -> tuple[str, float] | None:
     return s.get("gp.prior_mean"), SmcController(s).b_hat
 
 
-def _fit_progress_printer(progress):
+
+
+def _progress_printer(progress, line):
+    """progress as given (a callable of done, total, elapsed_s), or for True a printer of
+    line(done, total, elapsed_s) on stderr, rewritten in place; None for False or None."""
     if callable(progress):
         return progress
     if not progress:
         return None
 
     def show(done, total, elapsed_s):
-        sys.stderr.write(f"fit_gp: {done} of {total} searches done, {elapsed_s:.1f} s\n")
+        end = "\n" if done >= total else ""
+        sys.stderr.write("\r" + line(done, total, elapsed_s) + "\033[K" + end)
         sys.stderr.flush()
     return show
 
@@ -398,7 +403,8 @@ def fit_gp(log, features=("s",), scales=None, max_points: int = 1000, restarts: 
     text, source = _log_text(log)
     fit = _ehagp.fit_gp_log(text, source, list(features), [] if scales is None else [float(s) for s in scales],
                             max_points, float(b_hat) if held else 0.0, ard, restarts, seed, screening_points,
-                            _fit_progress_printer(progress))
+                            _progress_printer(progress, lambda done, total, elapsed_s:
+                                              f"fit_gp: {done} of {total} searches done, {elapsed_s:.1f} s"))
     explains_little, advice = fit.pop("warnings")
     if explains_little:
         warnings.warn("fit_gp: " + explains_little + (f"; {advice}" if advice else ""), FitWarning, stacklevel=2)
@@ -445,19 +451,6 @@ def _runs_columns(header, rows):
     return pd.DataFrame(columns)
 
 
-def _progress_printer(progress):
-    if callable(progress):
-        return progress
-    if not progress:
-        return None
-
-    def show(done, total, elapsed_s):
-        end = "\n" if done >= total else ""
-        sys.stderr.write("\r" + _ehagp.progress_line(done, total, elapsed_s) + "\033[K" + end)
-        sys.stderr.flush()
-    return show
-
-
 def sweep(spec: str | os.PathLike, jobs: int = 0, client=None, out: str | os.PathLike | None = None,
           sets=(), shard: str = "1/1", keep_logs: bool = False, progress=None) -> SweepResult:
     """A parameter sweep or Monte Carlo study (ehagp sweep SPEC.toml): writes OUT/runs.csv and
@@ -480,7 +473,7 @@ def sweep(spec: str | os.PathLike, jobs: int = 0, client=None, out: str | os.Pat
     key = (text, path, base_dir, tuple(sets), shard)
     plan = _ehagp.SweepPlan(text, path, base_dir, list(sets), shard)
     out_dir = os.fspath(out) if out is not None else os.path.join("out", "sweeps", plan.name)
-    show = _progress_printer(progress)
+    show = _progress_printer(progress, _ehagp.progress_line)
     if client is None:
         report = _ehagp.run_sweep(plan, out_dir, jobs, keep_logs, show)
     else:

@@ -4,7 +4,6 @@
 
 #include <chrono>
 #include <functional>
-#include <mutex>
 #include <optional>
 #include <span>
 #include <sstream>
@@ -61,12 +60,6 @@ std::string values_text(std::span<const double> x) {
   for (std::size_t i = 0; i < x.size(); ++i) s += (i > 0 ? ", " : "") + shortest_double(x[i]);
   return s + "]";
 }
-
-struct FitProgressState {
-  std::mutex mutex;
-  GpFitProgress latest;
-  std::size_t reported = 0;
-};
 
 struct FitStopped {};  // thrown by the fit's progress callback to end it on Ctrl-C
 
@@ -194,26 +187,19 @@ void bind_gp(py::module_& m) {
           options.screening_points = screening_points;
           // Progress goes from the fit's thread to this one (progress(done, total, elapsed_s) with the GIL);
           // a stop request ends the fit at the end of the search under way.
-          FitProgressState state;
+          LatestProgress<GpFitProgress> latest;
           const auto start = std::chrono::steady_clock::now();
           const auto poll = [&] {
             if (progress.is_none()) return;
-            GpFitProgress p;
-            {
-              const std::lock_guard lock(state.mutex);
-              if (state.latest.done == state.reported) return;
-              p = state.latest;
-              state.reported = p.done;
+            if (const auto p = latest.take()) {
+              progress(p->done, p->total,
+                       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
             }
-            progress(p.done, p.total, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
           };
           const std::optional<GpFitResult> fit = call_interruptible(
               [&](const std::atomic<bool>* stop) -> std::optional<GpFitResult> {
-                options.progress = [&state, stop](const GpFitProgress& p) {
-                  {
-                    const std::lock_guard lock(state.mutex);
-                    state.latest = p;
-                  }
+                options.progress = [&latest, stop](const GpFitProgress& p) {
+                  latest.post(p);
                   if (stop->load()) throw FitStopped{};
                 };
                 try {

@@ -4,7 +4,6 @@
 #include <pybind11/stl.h>
 
 #include <filesystem>
-#include <mutex>
 
 #include "bindings.hpp"
 #include "ehagp/sweep/progress.hpp"
@@ -28,12 +27,6 @@ class SweepPlan {
   SweepSpec spec_;
   Shard shard_;
   std::vector<PlannedRun> plan_;
-};
-
-struct ProgressState {
-  std::mutex mutex;
-  SweepProgress latest;
-  std::size_t reported = 0;
 };
 
 py::dict report_dict(const RunsTable& table, const SweepSummary& summary) {
@@ -97,21 +90,11 @@ void bind_sweep(py::module_& m) {
           options.jobs = jobs;
           options.shard = p.shard();
           options.keep_logs = keep_logs;
-          ProgressState state;
-          const auto on_progress = [&state](const SweepProgress& sp) {
-            const std::lock_guard lock(state.mutex);
-            state.latest = sp;
-          };
+          LatestProgress<SweepProgress> latest;
+          const auto on_progress = [&latest](const SweepProgress& sp) { latest.post(sp); };
           const auto poll = [&] {
             if (progress.is_none()) return;
-            SweepProgress sp;
-            {
-              const std::lock_guard lock(state.mutex);
-              if (state.latest.done == state.reported) return;
-              sp = state.latest;
-              state.reported = sp.done;
-            }
-            progress(sp.done, sp.total, sp.elapsed_s);
+            if (const auto sp = latest.take()) progress(sp->done, sp->total, sp->elapsed_s);
           };
           const SweepReport r = call_interruptible(
               [&](const std::atomic<bool>* stop) { return run_sweep(p.spec(), options, stop, on_progress); }, poll);

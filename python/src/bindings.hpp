@@ -89,6 +89,29 @@ auto call_interruptible(Work&& work, Poll&& on_poll = no_poll)
   return std::move(*result);
 }
 
+// The latest progress report of work on another thread, for the thread that polls
+// (call_interruptible's on_poll): post() from the work, take() from the poll.
+template <class Progress>  // with a member `done`, the count that grows
+class LatestProgress {
+ public:
+  void post(const Progress& p) {
+    const std::lock_guard lock(mutex_);
+    latest_ = p;
+  }
+  // The report posted since the last take() (a new `done`), if any.
+  std::optional<Progress> take() {
+    const std::lock_guard lock(mutex_);
+    if (latest_.done == reported_) return std::nullopt;
+    reported_ = latest_.done;
+    return latest_;
+  }
+
+ private:
+  std::mutex mutex_;
+  Progress latest_{};
+  decltype(Progress{}.done) reported_{};
+};
+
 // A 1-D array that owns the vector (moved into a capsule): no copy.
 template <class T>
 py::array_t<T> as_array(std::vector<T>&& values) {

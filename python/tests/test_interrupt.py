@@ -8,29 +8,41 @@ import time
 import ehagp
 from conftest import PYTHON
 
-LONG_RUN = """
-import sys, time, ehagp
-s = ehagp.scenario("cobem2019-tuned", simulation__duration_s=1e5)  # minutes of work
+def interrupted(setup, call, after=""):
+    """Runs `setup`, then `call` (minutes of work) in a child interpreter, sends it SIGINT
+    0.3 s into the call, and returns its output once KeyboardInterrupt has ended the call
+    and `after` has run; fails unless that took under 5 s."""
+    code = f"""
+import sys, time
+import numpy as np
+import ehagp
+{setup}
 print("ready", flush=True)
 t0 = time.monotonic()
 try:
-    ehagp.run(s)
+    {call}
 except KeyboardInterrupt:
-    print(f"interrupted after {time.monotonic() - t0:.2f} s", flush=True)
+    print(f"interrupted after {{time.monotonic() - t0:.2f}} s", flush=True)
+    {after}
     sys.exit(3)
 """
-
-
-def test_ctrl_c_stops_a_long_run():
-    p = subprocess.Popen([PYTHON, "-c", LONG_RUN], stdout=subprocess.PIPE, text=True)
-    assert p.stdout.readline().strip() == "ready"
-    time.sleep(0.3)
-    start = time.monotonic()
-    p.send_signal(signal.SIGINT)
-    out, _ = p.communicate(timeout=30)
+    p = subprocess.Popen([PYTHON, "-c", code], stdout=subprocess.PIPE, text=True)
+    try:
+        assert p.stdout.readline().strip() == "ready"
+        time.sleep(0.3)
+        start = time.monotonic()
+        p.send_signal(signal.SIGINT)
+        out, _ = p.communicate(timeout=30)
+    finally:
+        p.kill()
     assert p.returncode == 3, out
     assert "interrupted after" in out
     assert time.monotonic() - start < 5.0
+    return out
+
+
+def test_ctrl_c_stops_a_long_run():
+    interrupted('s = ehagp.scenario("cobem2019-tuned", simulation__duration_s=1e5)', "ehagp.run(s)")
 
 
 def test_the_gil_is_released_during_a_run():
@@ -51,35 +63,11 @@ def test_the_gil_is_released_during_a_run():
     assert len(ticks) > 3  # the other thread ran while the C++ loop did
 
 
-LONG_PREDICT = """
-import sys, time
-import numpy as np
-import ehagp
-gp = ehagp.OnlineGp(1, 500, (0.1, 1.0, 0.3))
-for x in np.linspace(0.0, 50.0, 500):
-    gp.add([x], float(np.sin(x)))
-X = np.linspace(0.0, 50.0, 2_000_000).reshape(-1, 1)  # minutes of work
-print("ready", flush=True)
-t0 = time.monotonic()
-try:
-    gp.predict(X)
-except KeyboardInterrupt:
-    print(f"interrupted after {time.monotonic() - t0:.2f} s", flush=True)
-    print(gp.predict([[1.0]])[0][0] == gp.predict([[1.0]])[0][0], flush=True)  # usable afterwards
-    sys.exit(3)
-"""
-
-
 def test_ctrl_c_stops_a_long_predict():
-    p = subprocess.Popen([PYTHON, "-c", LONG_PREDICT], stdout=subprocess.PIPE, text=True)
-    try:
-        assert p.stdout.readline().strip() == "ready"
-        time.sleep(0.5)
-        start = time.monotonic()
-        p.send_signal(signal.SIGINT)
-        out, _ = p.communicate(timeout=30)
-    finally:
-        p.kill()
-    assert p.returncode == 3, out
-    assert out.splitlines()[-2:] == [out.splitlines()[-2], "True"] and "interrupted after" in out
-    assert time.monotonic() - start < 5.0
+    out = interrupted("gp = ehagp.OnlineGp(1, 500, (0.1, 1.0, 0.3))\n"
+                      "for x in np.linspace(0.0, 50.0, 500):\n"
+                      "    gp.add([x], float(np.sin(x)))\n"
+                      "X = np.linspace(0.0, 50.0, 2_000_000).reshape(-1, 1)",
+                      "gp.predict(X)",
+                      after="print(gp.predict([[1.0]])[0][0] == gp.predict([[1.0]])[0][0], flush=True)")
+    assert out.splitlines()[-1] == "True"  # the GP is usable afterwards
