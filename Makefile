@@ -24,17 +24,15 @@ test-sanitize: deps
 	@cmake --build --preset asan
 	@ctest --preset asan
 
-# Under ThreadSanitizer: the sweep's thread pool (jobs 1, 2, 3; resume; shards; interruption) and
-# SharedOnlineGp, the Python OnlineGp's serialization (concurrent predicts, add racing predicts).
-# Then the Python OnlineGp from threads against the release module (an uninstrumented interpreter
-# cannot host a TSan module: docs/reliability.md, Sanitizers).
+# Under ThreadSanitizer: the sweep's thread pool (jobs 1, 2, 3; resume; shards; interruption),
+# SharedOnlineGp (concurrent predicts, add racing predicts), and the Python module built with
+# TSan, its OnlineGp shared by Python threads (libtsan preloaded into /usr/bin/python3).
 test-threads: deps
 	@cmake --preset tsan > /dev/null
 	@cmake --build --preset tsan
 	@TSAN_OPTIONS="halt_on_error=1 second_deadlock_stack=1" ctest --preset tsan
-	@cmake --preset release > /dev/null
-	@cmake --build --preset release --target _ehagp
-	@PYTHONPATH=build/release/python /usr/bin/python3 -m pytest -q -p no:cacheprovider python/tests/test_gp_threads.py
+	@LD_PRELOAD="$$(g++ -print-file-name=libtsan.so)" TSAN_OPTIONS="halt_on_error=1 second_deadlock_stack=1" \
+	  PYTHONPATH=build/tsan/python /usr/bin/python3 -m pytest -q -p no:cacheprovider python/tests/test_gp_threads.py
 
 # libFuzzer targets (clang, ASan + UBSan), FUZZ_SECONDS per target (default 60).
 fuzz: deps
