@@ -37,7 +37,6 @@ def check_interpreter():
 
 class CMakeBuild(build_ext):
     def build_extension(self, ext):
-        check_interpreter()
         build_dir = pathlib.Path(os.environ.get("EHAGP_BUILD_DIR", ROOT / "build" / "release"))
         if not (build_dir / "CMakeCache.txt").exists():
             subprocess.run(["cmake", "--preset", "release"], cwd=ROOT, check=True)
@@ -50,6 +49,7 @@ class CMakeBuild(build_ext):
         shutil.copy2(built[0], target)
 
 
+check_interpreter()  # first: pip's metadata step already runs this file
 setup(
     name="ehagp",
     version=version(),

@@ -76,3 +76,18 @@ def test_another_interpreter_is_told_to_use_usr_bin_python3():
         last = p.stderr.strip().splitlines()[-1]
         assert last.startswith("ImportError: ehagp cannot load here"), p.stderr
         assert "/usr/bin/python3 -m venv --system-site-packages" in last and "is built for Debian's /usr/bin/python3" in last
+
+
+def test_pip_on_another_interpreter_is_refused_with_the_venv_command(tmp_path):
+    others = [exe for exe in other_interpreters()
+              if subprocess.run([exe, "-m", "pip", "--version"], capture_output=True).returncode == 0]
+    if not others:
+        pytest.skip("no python3 with pip other than /usr/bin/python3 on PATH")
+    for exe in others:
+        p = subprocess.run([exe, "-m", "pip", "install", "--no-build-isolation", "--no-index", "--no-cache-dir",
+                            "--target", str(tmp_path / "t"), str(SOURCE_DIR)], capture_output=True, text=True,
+                           env=clean_env(), timeout=600)
+        assert p.returncode != 0
+        assert "ehagp: the module is built for Debian's /usr/bin/python3" in p.stdout + p.stderr
+        assert "/usr/bin/python3 -m venv --system-site-packages VENV" in p.stdout + p.stderr
+        assert not (tmp_path / "t" / "ehagp").exists()
