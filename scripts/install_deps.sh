@@ -11,7 +11,7 @@ packages=(
   nlohmann-json3-dev libfmt-dev libceres-dev libnlopt-cxx-dev
   pybind11-dev python3-pybind11 python3-pytest python3-dask python3-distributed
   python3-dev python3-numpy python3-sklearn python3-matplotlib python3-pandas
-  python3-nbclient python3-nbformat python3-ipykernel
+  python3-nbclient python3-nbformat python3-ipykernel python3-venv python3-setuptools python3-wheel
   clang libclang-rt-14-dev clang-tidy cppcheck
 )
 
