@@ -311,9 +311,11 @@ class OnlineGp(_ehagp.OnlineGp):
     OnlineGp(dim, window, hyper, policy="fifo", prior_mean=0.0): hyper is
     {"noise_std", "signal_std", "lengthscales"} or a tuple (sigma_eps, sigma_f, gamma),
     gamma one value or one per input; policy fifo | keep-first | least-informative.
-    add(x, y) -> "added" | "added-with-jitter" | "rejected-..."; predict(X) with X of
-    shape (n, dim) -> (mean, std) arrays, std the latent (noise-free) std. Exact in
-    O(N^2) per pair. ValueError for invalid hyperparameters or policy.
+    add(x, y) with x of shape (dim,) -> "added" | "added-with-jitter" | "rejected-ill-conditioned"
+    | "rejected-full" (ValueError for another shape or a non-finite x or y); predict(X) with X of
+    shape (n, dim) -> (mean, std) arrays, std the latent (noise-free) std. Exact in O(N^2)
+    per pair. ValueError for invalid hyperparameters or policy. Threads may share one GP:
+    its calls are serialized (predict runs without the GIL; a long one stops on Ctrl-C).
     """
 
     def __init__(self, dim: int, window: int, hyper=(0.6, 3.0, 50.0), policy: str = "fifo",
