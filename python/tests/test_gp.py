@@ -176,3 +176,19 @@ def test_fit_gp_warns_with_the_cli_text_and_reports_progress(held_input_run, cli
     assert str(w.message) == "fit_gp: " + cli_warning.removeprefix("fit-gp: warning: ").removesuffix(" (try --check)")
     assert [c[:2] for c in calls][-1] == (calls[-1][1], calls[-1][1]) and calls[-1][1] >= 2
     assert all(b[0] > a[0] and b[2] >= a[2] for a, b in zip(calls, calls[1:]))
+
+
+def test_fit_gp_advises_the_held_input_prior_in_python_words(tmp_path, cli):
+    """The tuned run with the paper's GP (prior mean zero): labels mostly -b_hat u[k-1]."""
+    assert cli("run", "--scenario", "cobem2019-tuned", "--controller", "smc-gp", "--out", tmp_path).returncode == 0
+    p = cli("fit-gp", tmp_path / "log.csv", "--restarts", "2", "--max-points", "200", "--out", tmp_path / "gp.toml")
+    assert p.returncode == 0, p.stderr
+    lines = [line.removeprefix("fit-gp: ") for line in p.stderr.splitlines()]
+    warning = next(line.removeprefix("warning: ") for line in lines if line.startswith("warning: "))
+    advice = next(line for line in lines if line.startswith("the labels are dominated by b_hat u[k-1]"))
+    with pytest.warns(ehagp.FitWarning) as caught:
+        ehagp.fit_gp(tmp_path / "log.csv", restarts=2, max_points=200)
+    [w] = caught
+    python_advice = advice.replace("--prior-mean held-input", 'prior_mean="held-input"').replace(
+        "--set gp.prior_mean=held-input", 'gp__prior_mean="held-input"')
+    assert str(w.message) == f"fit_gp: {warning.removesuffix(' (try --check)')}; {python_advice}"
