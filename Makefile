@@ -24,11 +24,15 @@ test-sanitize: deps
 	@cmake --build --preset asan
 	@ctest --preset asan
 
-# The sweep's thread pool (jobs 1, 2, 3; resume; shards; interruption) under ThreadSanitizer.
+# Under ThreadSanitizer: the sweep's thread pool (jobs 1, 2, 3; resume; shards; interruption),
+# SharedOnlineGp (concurrent predicts, add racing predicts), and the Python module built with
+# TSan, its OnlineGp shared by Python threads (libtsan preloaded into /usr/bin/python3).
 test-threads: deps
 	@cmake --preset tsan > /dev/null
 	@cmake --build --preset tsan
 	@TSAN_OPTIONS="halt_on_error=1 second_deadlock_stack=1" ctest --preset tsan
+	@LD_PRELOAD="$$(g++ -print-file-name=libtsan.so)" TSAN_OPTIONS="halt_on_error=1 second_deadlock_stack=1" \
+	  PYTHONPATH=build/tsan/python /usr/bin/python3 -m pytest -q -p no:cacheprovider python/tests/test_gp_threads.py
 
 # libFuzzer targets (clang, ASan + UBSan), FUZZ_SECONDS per target (default 60).
 fuzz: deps

@@ -20,14 +20,23 @@ import numbers
 import os
 import sys
 import tomllib
+import warnings
 
-import numpy as np
+try:
+    import numpy as np
 
-from . import _ehagp
+    from . import _ehagp
+except ImportError as e:  # another interpreter than the one the module is built for
+    raise ImportError(
+        f"ehagp cannot load here ({e}): its compiled part is built for Debian's /usr/bin/python3 and its NumPy; "
+        f"this is {sys.executable} (Python {sys.version.split()[0]}). Run it with /usr/bin/python3, or install it "
+        "into a venv made with `/usr/bin/python3 -m venv --system-site-packages VENV` (pip install "
+        "--no-build-isolation . there; docs/python.md)") from e
 
 __all__ = [
     "Scenario", "scenario", "scenario_names", "controller_names", "run", "compare", "simulate", "params",
-    "RunResult", "Columns", "Controller", "controller_kinds", "SmcController", "ControlOutput", "OnlineGp", "fit_gp", "sweep", "SweepResult",
+    "RunResult", "Columns", "Controller", "controller_kinds", "DivergedError", "SmcController", "ControlOutput",
+    "OnlineGp", "fit_gp", "FitWarning", "sweep", "SweepResult",
     "log_columns",
 ]
 
@@ -78,9 +87,9 @@ def _assignments(overrides: dict) -> list[str]:
 class Scenario:
     """A scenario: plant, simulation, sensor, trajectory and controller settings.
 
-    Build one with ehagp.scenario(); change fields with .set("gp.window", 30)
-    (the keys of `ehagp config --dump`); every change is validated at once, a bad
-    value raises ValueError naming the field, as the CLI's --set does.
+    Build one with ehagp.scenario(). A Scenario is not changed in place: .set("gp.window", 30)
+    and .update(...) return a new one with the change (the keys of `ehagp config --dump`),
+    validated at once; a bad value raises ValueError naming the field, as the CLI's --set does.
     """
 
     __slots__ = ("_core",)
@@ -99,14 +108,16 @@ class Scenario:
         return self._core.controller
 
     def set(self, key: str, value) -> "Scenario":
-        """Sets one field, e.g. set("gp.window", 30); returns self. ValueError (the CLI's message) if invalid."""
-        self._core.apply(_assignments({key: value}))
-        return self
+        """A new scenario with one field changed, e.g. s.set("gp.window", 30); s itself is unchanged.
+        ValueError (the CLI's message) if invalid."""
+        return self.update({key: value})
 
     def update(self, overrides: dict | None = None, **kwargs) -> "Scenario":
-        """Sets several fields together (validated once); keys "gp.window" or gp__window=30. Returns self."""
-        self._core.apply(_assignments({**(overrides or {}), **kwargs}))
-        return self
+        """A new scenario with several fields changed together (validated once); keys "gp.window"
+        or gp__window=30; this one is unchanged. ValueError (the CLI's message) if invalid."""
+        s = self.copy()
+        s._core.apply(_assignments({**(overrides or {}), **kwargs}))
+        return s
 
     def get(self, key: str):
         """The value of a field, e.g. get("gp.window") -> 10 (as TOML reads it)."""
@@ -153,7 +164,7 @@ def scenario(name_or_path: str | os.PathLike | Scenario = "cobem2019-tuned", ove
     else:
         s = Scenario(_ehagp.resolve_scenario(os.fspath(name_or_path)))
     if overrides or kwargs:
-        s.update(overrides, **kwargs)
+        s = s.update(overrides, **kwargs)
     return s
 
 
@@ -169,6 +180,9 @@ class Columns(dict):
             return self[name]
         except KeyError:
             raise AttributeError(name) from None
+
+    def __dir__(self):  # the columns too, for dir() and tab completion
+        return sorted(set(super().__dir__()) | {k for k in self if k.isidentifier()})
 
     def to_pandas(self):
         """The columns as a pandas DataFrame (needs pandas)."""
@@ -191,6 +205,9 @@ class RunResult:
         if name in columns:
             return columns[name]
         raise AttributeError(name)
+
+    def __dir__(self):  # the log columns too, for dir() and tab completion
+        return sorted(set(super().__dir__()) | set(self.columns))
 
     def __getitem__(self, name):
         return self.columns[name]
@@ -215,9 +232,9 @@ def run(scenario: Scenario | str = "cobem2019-tuned", controller: str | None = N
     metrics["diverged"] True and its rows up to there. Releases the GIL; Ctrl-C
     stops it with KeyboardInterrupt. ValueError for an invalid scenario.
     """
-    s = _as_scenario(scenario).copy()
+    s = _as_scenario(scenario)
     if overrides:
-        s.update(overrides)
+        s = s.update(overrides)
     if controller is not None:
         s = s.with_controller(controller)
     text, columns = _ehagp.run(s._core)
@@ -230,10 +247,19 @@ def compare(scenario: Scenario | str = "cobem2019-tuned", controllers=None, **ov
     for the paper's comparison."""
     if controllers is None:
         controllers = [k["name"] for k in _ehagp.controller_kinds() if not k["simulator_only"]]
-    base = _as_scenario(scenario).copy()
+    base = _as_scenario(scenario)
     if overrides:
-        base.update(overrides)
+        base = base.update(overrides)
     return {c: run(base, c) for c in controllers}
+
+
+class DivergedError(RuntimeError):
+    """A replay crossed a [divergence] bound (where `ehagp simulate` exits 3). The message is
+    the CLI's; .columns holds every row computed, the last one the step that crossed it."""
+
+    def __init__(self, message: str, columns: "Columns"):
+        super().__init__(message)
+        self.columns = columns
 
 
 def simulate(t, u, plant: Scenario | str = "cobem2019") -> Columns:
@@ -241,10 +267,16 @@ def simulate(t, u, plant: Scenario | str = "cobem2019") -> Columns:
     plant of a scenario at its simulation.sim_rate_hz, from rest at t[0].
 
     Returns Columns t (s), x (m), xdot (m/s), xddot (m/s^2), u (V), PL (Pa), xv (m),
-    one row per plant step, and sqrt_clamps (count). ValueError for times that do not increase.
+    one row per plant step, and sqrt_clamps (count). The CLI's checks of U.csv, before
+    anything runs: ValueError for a non-finite t or u, or times that do not increase.
+    DivergedError (with the rows, .columns) when the plant crosses a [divergence] bound.
     """
     d = _ehagp.simulate(_as_scenario(plant)._core, np.asarray(t, dtype=float), np.asarray(u, dtype=float))
-    return Columns(d)
+    diverged = d.pop("diverged")
+    columns = Columns(d)
+    if diverged is not None:
+        raise DivergedError(diverged, columns)
+    return columns
 
 
 def params(plant: Scenario | str = "cobem2019") -> dict:
@@ -299,9 +331,11 @@ class OnlineGp(_ehagp.OnlineGp):
     OnlineGp(dim, window, hyper, policy="fifo", prior_mean=0.0): hyper is
     {"noise_std", "signal_std", "lengthscales"} or a tuple (sigma_eps, sigma_f, gamma),
     gamma one value or one per input; policy fifo | keep-first | least-informative.
-    add(x, y) -> "added" | "added-with-jitter" | "rejected-..."; predict(X) with X of
-    shape (n, dim) -> (mean, std) arrays, std the latent (noise-free) std. Exact in
-    O(N^2) per pair. ValueError for invalid hyperparameters or policy.
+    add(x, y) with x of shape (dim,) -> "added" | "added-with-jitter" | "rejected-ill-conditioned"
+    | "rejected-full" (ValueError for another shape or a non-finite x or y); predict(X) with X of
+    shape (n, dim) -> (mean, std) arrays, std the latent (noise-free) std. Exact in O(N^2)
+    per pair. ValueError for invalid hyperparameters or policy. Threads may share one GP:
+    its calls are serialized (predict runs without the GIL; a long one stops on Ctrl-C).
     """
 
     def __init__(self, dim: int, window: int, hyper=(0.6, 3.0, 50.0), policy: str = "fifo",
@@ -328,20 +362,77 @@ def _log_text(log) -> tuple[str, str]:
         raise ValueError(f"{path}: cannot read the log: {e.strerror}") from None
 
 
+class FitWarning(UserWarning):
+    """fit_gp's warnings, the text of `ehagp fit-gp`'s: the fit explains little (noise_std >=
+    signal_std), with the held-input advice when the labels follow u[k-1]."""
+
+
+def _run_gp_prior(log) -> tuple[str, float] | None:
+    """The run's gp.prior_mean and b_hat, as `ehagp fit-gp` takes them: from a RunResult's
+    scenario, or from the config.toml beside a log.csv (None when there is none)."""
+    if isinstance(log, RunResult):
+        s = log.scenario
+    else:
+        config = os.path.join(os.path.dirname(os.fspath(log)), "config.toml")
+        if not os.path.isfile(config):
+            return None
+        s = scenario(config)
+    return s.get("gp.prior_mean"), SmcController(s).b_hat
+
+
+
+
+def _progress_printer(progress, line):
+    """progress as given (a callable of done, total, elapsed_s), or for True a printer of
+    line(done, total, elapsed_s) on stderr, rewritten in place; None for False or None."""
+    if callable(progress):
+        return progress
+    if not progress:
+        return None
+
+    def show(done, total, elapsed_s):
+        end = "\n" if done >= total else ""
+        sys.stderr.write("\r" + line(done, total, elapsed_s) + "\033[K" + end)
+        sys.stderr.flush()
+    return show
+
+
 def fit_gp(log, features=("s",), scales=None, max_points: int = 1000, restarts: int = 5, seed: int = 1,
-           ard: bool = True, screening_points: int = 300, prior_mean: str = "zero", b_hat: float = 0.0) -> dict:
+           ard: bool = True, screening_points: int = 300, prior_mean: str | None = None, b_hat: float | None = None,
+           progress=None) -> dict:
     """GP hyperparameters by maximum marginal likelihood over the pairs a run trained on
     (ehagp fit-gp): log is a log.csv path or a RunResult. Features are scaled by 1/std
-    (or `scales`), at most max_points pairs evenly spaced in time are used; prior_mean
-    "held-input" fits the targets label + b_hat u[k-1]. Returns noise_std, signal_std,
-    lengthscales (in scaled units), feature_scales, log_marginal_likelihood, converged.
+    (or `scales`), at most max_points pairs evenly spaced in time are used.
+
+    prior_mean and b_hat default, as the CLI's, to the run's: a RunResult's scenario, or the
+    config.toml beside the log (else "zero"); "held-input" fits the targets label + b_hat u[k-1].
+    A fit that explains little warns (FitWarning, the CLI's text). progress: True prints a line
+    after each search, a callable gets (done, total, elapsed_s). Returns noise_std, signal_std,
+    lengthscales (in scaled units), feature_scales, log_marginal_likelihood, converged, and the
+    prior_mean and b_hat used. Ctrl-C: KeyboardInterrupt at the end of the search under way.
     """
+    run_prior = _run_gp_prior(log) if prior_mean is None or b_hat is None else None
+    if prior_mean is None:
+        prior_mean = run_prior[0] if run_prior else "zero"
+    if b_hat is None:
+        b_hat = run_prior[1] if run_prior else 0.0
     if prior_mean not in ("zero", "held-input"):
         raise ValueError(f"prior_mean {prior_mean!r}: allowed zero | held-input")
+    held = prior_mean == "held-input"
+    if held and not (math.isfinite(b_hat) and b_hat != 0.0):
+        raise ValueError("prior_mean held-input needs the run's b_hat (finite, non-zero): b_hat=, a RunResult, "
+                         "or a config.toml beside the log")
     text, source = _log_text(log)
-    shift = float(b_hat) if prior_mean == "held-input" else 0.0
-    return _ehagp.fit_gp_log(text, source, list(features), [] if scales is None else [float(s) for s in scales],
-                             max_points, shift, ard, restarts, seed, screening_points)
+    fit = _ehagp.fit_gp_log(text, source, list(features), [] if scales is None else [float(s) for s in scales],
+                            max_points, float(b_hat) if held else 0.0, ard, restarts, seed, screening_points,
+                            _progress_printer(progress, lambda done, total, elapsed_s:
+                                              f"fit_gp: {done} of {total} searches done, {elapsed_s:.1f} s"))
+    explains_little, advice = fit.pop("warnings")
+    if explains_little:
+        warnings.warn("fit_gp: " + explains_little + (f"; {advice}" if advice else ""), FitWarning, stacklevel=2)
+    fit["prior_mean"] = prior_mean
+    fit["b_hat"] = float(b_hat)
+    return fit
 
 
 class SweepResult:
@@ -382,19 +473,6 @@ def _runs_columns(header, rows):
     return pd.DataFrame(columns)
 
 
-def _progress_printer(progress):
-    if callable(progress):
-        return progress
-    if not progress:
-        return None
-
-    def show(done, total, elapsed_s):
-        end = "\n" if done >= total else ""
-        sys.stderr.write("\r" + _ehagp.progress_line(done, total, elapsed_s) + "\033[K" + end)
-        sys.stderr.flush()
-    return show
-
-
 def sweep(spec: str | os.PathLike, jobs: int = 0, client=None, out: str | os.PathLike | None = None,
           sets=(), shard: str = "1/1", keep_logs: bool = False, progress=None) -> SweepResult:
     """A parameter sweep or Monte Carlo study (ehagp sweep SPEC.toml): writes OUT/runs.csv and
@@ -417,7 +495,7 @@ def sweep(spec: str | os.PathLike, jobs: int = 0, client=None, out: str | os.Pat
     key = (text, path, base_dir, tuple(sets), shard)
     plan = _ehagp.SweepPlan(text, path, base_dir, list(sets), shard)
     out_dir = os.fspath(out) if out is not None else os.path.join("out", "sweeps", plan.name)
-    show = _progress_printer(progress)
+    show = _progress_printer(progress, _ehagp.progress_line)
     if client is None:
         report = _ehagp.run_sweep(plan, out_dir, jobs, keep_logs, show)
     else:
