@@ -8,6 +8,7 @@
 #   FUZZ_SECONDS=60 scripts/fuzz.sh            # default 60 s per target
 #   FUZZ_BUILD_DIR=build/h-fuzz scripts/fuzz.sh
 #   FUZZ_TARGETS="fuzz_config" scripts/fuzz.sh
+#   FUZZ_PARALLEL=1 scripts/fuzz.sh             # one target at a time (default 2 at once)
 #   FUZZ_MERGE=1 scripts/fuzz.sh                # afterwards, merge the new coverage
 #                                               # into the committed fuzz/corpus/
 # A crash leaves its input in <build>/artifacts/<target>/: copy it to
@@ -29,9 +30,11 @@ cmake --build "$build_dir" --target $targets -j "${FUZZ_JOBS:-2}"
 export ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=0}"
 export UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}"
 
-status=0
-summary=()
-for target in $targets; do
+# One target: fuzz it, then write its summary line to $build_dir/<target>.summary and
+# exit non-zero on a finding. FUZZ_PARALLEL targets run at once (default 2, one per core:
+# libFuzzer is single-threaded, so each still gets its FUZZ_SECONDS of a whole core).
+fuzz_one() {
+  local target="$1" name bin seeds regressions work artifacts log seed_count start end rc
   name="${target#fuzz_}"
   bin="$build_dir/bin/$target"
   seeds="fuzz/corpus/$name"
@@ -51,6 +54,7 @@ for target in $targets; do
   "$bin" "${flags[@]}" -max_total_time="$seconds" -artifact_prefix="$artifacts" "$work" > "$log" 2>&1 || rc=$?
   end=$(date +%s.%N)
 
+  local execs rate new_units rss last cov corp files wall
   execs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -1)
   rate=$(sed -n 's/^stat::average_exec_per_sec: *//p' "$log" | tail -1)
   new_units=$(sed -n 's/^stat::new_units_added: *//p' "$log" | tail -1)
@@ -61,20 +65,39 @@ for target in $targets; do
   corp=$(sed -n 's/.* corp: \([0-9]*\/[0-9A-Za-z]*\).*/\1/p' <<< "$last")
   files=$(find "$work" -type f | wc -l)
   wall=$(awk -v a="$start" -v b="$end" 'BEGIN { printf "%.1f", b - a }')
-  line="$target: ${execs:-?} executions in ${wall} s (${rate:-?} exec/s), coverage ${cov:-?} edges, corpus ${corp:-?} (inputs/bytes) after the run, $files files on disk (from $seed_count seeds; ${new_units:-?} new inputs added), peak RSS ${rss:-?} MB"
-  summary+=("$line")
+  echo "$target: ${execs:-?} executions in ${wall} s (${rate:-?} exec/s), coverage ${cov:-?} edges, corpus ${corp:-?} (inputs/bytes) after the run, $files files on disk (from $seed_count seeds; ${new_units:-?} new inputs added), peak RSS ${rss:-?} MB" > "$build_dir/$target.summary"
   if [ "$rc" -ne 0 ]; then
-    status=1
-    echo "fuzz: $target FAILED (exit $rc); last lines of $log:" >&2
-    tail -n 60 "$log" >&2
-    echo "fuzz: crash inputs in $artifacts:" >&2
-    ls -la "$artifacts" >&2
-    echo "fuzz: copy them to fuzz/regressions/$name/ and fix the bug" >&2
+    {
+      echo "fuzz: $target FAILED (exit $rc); last lines of $log:"
+      tail -n 60 "$log"
+      echo "fuzz: crash inputs in $artifacts:"
+      ls -la "$artifacts"
+      echo "fuzz: copy them to fuzz/regressions/$name/ and fix the bug"
+    } >&2
+    return 1
   fi
-  if [ "${FUZZ_MERGE:-0}" = "1" ] && [ "$rc" -eq 0 ]; then
+  if [ "${FUZZ_MERGE:-0}" = "1" ]; then
     "$bin" "${flags[@]}" -merge=1 "$seeds" "$work" >> "$log" 2>&1
     echo "fuzz: merged new coverage into $seeds ($(find "$seeds" -type f | wc -l) files)" >&2
   fi
+}
+
+status=0
+parallel="${FUZZ_PARALLEL:-2}"
+pids=()
+for target in $targets; do
+  rm -f "$build_dir/$target.summary"
+  fuzz_one "$target" &
+  pids+=("$!")
+  if [ "${#pids[@]}" -ge "$parallel" ]; then
+    wait "${pids[0]}" || status=1
+    pids=("${pids[@]:1}")
+  fi
+done
+for pid in "${pids[@]}"; do wait "$pid" || status=1; done
+summary=()
+for target in $targets; do
+  summary+=("$(cat "$build_dir/$target.summary" 2>/dev/null || echo "$target: no summary (it did not finish)")")
 done
 
 echo "fuzz: summary"

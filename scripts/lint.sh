@@ -8,6 +8,7 @@
 #   no merge-conflict markers in any tracked file.
 # tests/, bench/ and fuzz/ are not linted.
 #   LINT_JOBS=2 scripts/lint.sh ; LINT_ONLY=clang-tidy|cppcheck scripts/lint.sh
+#   LINT_CACHE=DIR (default build/lint-cache): the clean units' keys; rm -rf it to re-run all.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 root="$(pwd)"
@@ -31,16 +32,19 @@ fi
 
 if [ -z "$only" ] || [ "$only" = "clang-tidy" ]; then
   tidy="$(command -v clang-tidy-14 || command -v clang-tidy)"
-  runner="$(command -v run-clang-tidy-14 || command -v run-clang-tidy)"
   echo "lint: $("$tidy" --version | grep -o 'version [0-9.]*') on src/ apps/ ($jobs jobs)" >&2
   start=$(date +%s)
-  # run-clang-tidy takes a regex of the files to analyse (from the database).
+  # One clang-tidy per translation unit (the headers through the units that include
+  # them), longest first, skipping a unit whose key (its sources and the project
+  # headers they include, the command, .clang-tidy, clang-tidy's and the libraries'
+  # versions) was clean before: scripts/clang_tidy_cached.py.
   # The database holds g++ command lines: silence clang about g++-only flags.
-  if ! "$runner" -clang-tidy-binary "$tidy" -p "$db" -j "$jobs" -quiet \
-      -extra-arg=-Wno-unknown-warning-option -extra-arg=-Wno-unused-command-line-argument \
-      "^$root/(src|apps)/" > build/lint-clang-tidy.log 2>&1; then
+  if ! /usr/bin/python3 scripts/clang_tidy_cached.py --tidy "$tidy" -p "$db" --jobs "$jobs" \
+      --files "^$root/(src|apps)/" --cache "${LINT_CACHE:-build/lint-cache}" \
+      --log build/lint-clang-tidy.log \
+      --packages "libeigen3-dev libtomlplusplus-dev libcli11-dev libsundials-dev nlohmann-json3-dev libfmt-dev libceres-dev libnlopt-cxx-dev libstdc++-12-dev" \
+      --extra-arg=-Wno-unknown-warning-option --extra-arg=-Wno-unused-command-line-argument; then
     status=1
-    sed 's/\x1b\[[0-9;]*m//g' build/lint-clang-tidy.log | grep -E "(warning|error):" | sort -u >&2 || true
     echo "lint: clang-tidy FAILED (full log: build/lint-clang-tidy.log)" >&2
   else
     echo "lint: clang-tidy clean ($(( $(date +%s) - start )) s)" >&2

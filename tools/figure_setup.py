@@ -1,28 +1,62 @@
 """What the figure scripts ehagp runs (plot_figures.py, plot_runs.py, plot_tune.py, plot_identify.py) share:
-matplotlib with the Agg backend, the paper's style, y-limits that ignore a blow-up, and the atomic save.
+matplotlib's Agg canvas through the object-oriented API (no pyplot, no GUI backend is imported), the paper's style,
+fixed margins (no tight_layout search, so a figure's layout costs nothing and two runs write the same bytes), y-limits
+that ignore a blow-up, the save under round two's output rule, and the exit status 130 on SIGINT, SIGTERM or SIGHUP.
 
 Importing it without matplotlib prints how to install it and exits with status 3 (NO_MATPLOTLIB), which ehagp
 reports as "figures skipped", so ehagp starts no separate probe.
 """
 import os
+import signal
+import stat
 import sys
 
 NO_MATPLOTLIB = 3  # apps/ehagp/figure_script.hpp, kFigureScriptNoMatplotlib
+BAD_OUTPUT = 2  # an output path that cannot be a figure file (a directory, a socket): ehagp's bad-input status
+INTERRUPTED = 130  # ehagp's kExitInterrupted
+
+
+def _interrupt(signum, _frame):
+    raise KeyboardInterrupt(signal.Signals(signum).name)
+
+
+# ehagp forwards Ctrl-C (SIGINT), SIGTERM and SIGHUP to the script: each unwinds through save(), which removes its
+# .partial, and run() turns it into exit status 130.
+for _sig in (signal.SIGTERM, signal.SIGHUP):
+    signal.signal(_sig, _interrupt)
+
+
 try:
     import matplotlib
 except ImportError:
     print(f"{os.path.basename(sys.argv[0])}: matplotlib is missing: apt-get install python3-matplotlib",
           file=sys.stderr)
     sys.exit(NO_MATPLOTLIB)
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
+from matplotlib.backends.backend_agg import FigureCanvasAgg  # noqa: E402
+from matplotlib.figure import Figure  # noqa: E402
 import numpy as np  # noqa: E402
 
 DPI = 200
 
-plt.rcParams.update({"font.size": 8, "axes.labelsize": 8, "legend.fontsize": 7, "xtick.labelsize": 7,
-                     "ytick.labelsize": 7, "lines.linewidth": 1.0, "axes.linewidth": 0.6, "legend.framealpha": 0.85,
-                     "axes.formatter.limits": (-3, 4), "pdf.fonttype": 3})
+matplotlib.rcParams.update({"font.size": 8, "axes.labelsize": 8, "legend.fontsize": 7, "xtick.labelsize": 7,
+                            "ytick.labelsize": 7, "lines.linewidth": 1.0, "axes.linewidth": 0.6,
+                            "legend.framealpha": 0.85, "axes.formatter.limits": (-3, 4), "pdf.fonttype": 3})
+# No timestamp in a PDF and no version string in either format: the same data give the same bytes.
+METADATA = {".pdf": {"CreationDate": None, "Producer": None, "Creator": None}, ".png": {"Software": None}}
+
+
+class OutputError(Exception):
+    """An output path that cannot receive a figure; the message names it and says what is allowed."""
+
+
+def figure(width, height, left, right, bottom, top, hspace=None, wspace=None):
+    """A Figure of width x height inches on an Agg canvas, its subplot grid placed by fixed margins in inches
+    (left, right, bottom, top) and gaps hspace/wspace (fractions of a panel, as matplotlib's subplots_adjust)."""
+    fig = Figure(figsize=(width, height), dpi=DPI)
+    FigureCanvasAgg(fig)
+    fig.subplots_adjust(left=left / width, right=1.0 - right / width, bottom=bottom / height,
+                        top=1.0 - top / height, hspace=hspace, wspace=wspace)
+    return fig
 
 
 def set_ylim(ax, arrays, pad=0.06):
@@ -35,11 +69,76 @@ def set_ylim(ax, arrays, pad=0.06):
     ax.set_ylim(lo - pad * span, hi + pad * span)
 
 
+def _through_proc(path):
+    p = os.path.normpath(path)
+    return p.startswith("/proc/") or p.startswith("/dev/fd/")
+
+
+def output_target(path):
+    """(target, atomic) for an output path, the rule of src/io/atomic_file.cpp: symbolic links are followed (at most
+    40) and the file they lead to is written, never the link replaced; a missing or regular file is written as
+    TARGET.partial and renamed over TARGET (atomic); a FIFO, a character device (/dev/null) or a path through /proc
+    or /dev/fd is written in place; a directory, a socket, a block device or a loop of links is an OutputError."""
+    p = str(path)
+    for _ in range(40):
+        if _through_proc(p):
+            return str(path), False
+        try:
+            if not stat.S_ISLNK(os.lstat(p).st_mode):
+                break
+        except FileNotFoundError:
+            break
+        link = os.readlink(p)
+        p = link if os.path.isabs(link) else os.path.join(os.path.dirname(p), link)
+    try:
+        mode = os.stat(p).st_mode
+    except FileNotFoundError:
+        if os.path.islink(p):
+            raise OutputError(f"{path}: is a loop of symbolic links: the output must be a file name") from None
+        return p, True
+    if stat.S_ISREG(mode):
+        return p, True
+    if stat.S_ISFIFO(mode) or stat.S_ISCHR(mode):
+        return p, False
+    if stat.S_ISDIR(mode):
+        raise OutputError(f"{path}: is a directory: the output must be a file name")
+    raise OutputError(f"{path}: is a socket, block device or other special file: the output must be a regular file, "
+                      "a FIFO or a character device such as /dev/null")
+
+
 def save(fig, *paths, dpi=DPI):
-    """Writes the figure to each path (the format from its suffix) as PATH.partial, then renames it: a killed run
-    never leaves a half-written figure. Closes the figure."""
+    """Writes the figure to each path, its format from the suffix (.pdf, else PNG: /dev/null has none), by
+    output_target's rule: a killed or interrupted run never leaves a half-written figure or a .partial behind."""
     for path in paths:
-        partial = f"{path}.partial"
-        fig.savefig(partial, dpi=dpi, format=str(path).rsplit(".", 1)[-1])
-        os.replace(partial, path)
-    plt.close(fig)
+        fmt = ".pdf" if str(path).lower().endswith(".pdf") else ".png"
+        target, atomic = output_target(path)
+        options = dict(dpi=dpi, format=fmt[1:], metadata=METADATA.get(fmt))
+        if not atomic:
+            with open(target, "ab") as f:
+                fig.savefig(f, **options)
+            continue
+        partial = f"{target}.partial"
+        try:
+            fig.savefig(partial, **options)
+            os.replace(partial, target)
+        except BaseException:
+            try:
+                os.remove(partial)
+            except FileNotFoundError:
+                pass
+            raise
+
+
+def run(main, *args):
+    """sys.exit(main(*args)), with an interruption (SIGINT, SIGTERM, SIGHUP) as exit status 130 and an OutputError as
+    its message and status 2."""
+    name = os.path.basename(sys.argv[0]).removesuffix(".py")
+    try:
+        status = main(*args)
+    except KeyboardInterrupt:
+        print(f"{name}: interrupted; no partial figure is left", file=sys.stderr)
+        status = INTERRUPTED
+    except OutputError as e:
+        print(f"{name}: {e}", file=sys.stderr)
+        status = BAD_OUTPUT
+    sys.exit(status)

@@ -1,10 +1,10 @@
 #!/usr/bin/python3
 """The paper's Figures 2 and 3 from output folders of `ehagp compare`, all in one process.
 
-Usage: /usr/bin/python3 tools/plot_figures.py DIR... [--out OUTDIR] [--zoom T0]
+Usage: /usr/bin/python3 tools/plot_figures.py DIR... [--out OUTDIR] [--zoom T0] [--pdf]
 
 Each DIR holds <controller>/log.csv and <controller>/metrics.json for any of smc, smc-gp and smc-oracle. Writes into
-OUTDIR (default DIR; --out only with one DIR), each as .png and .pdf:
+OUTDIR (default DIR; --out only with one DIR), each as .png (and .pdf with --pdf):
   fig2a_tracking     true position x of each controller, and the reference xd on top (dashed), vs t
   fig2b_control      control voltage u of each controller vs t
   fig3a_error        tracking error e vs t, one panel per controller
@@ -20,7 +20,7 @@ import pathlib
 import sys
 
 import figure_setup  # noqa: I100  (first: exits 3 without matplotlib)
-from figure_setup import plt, save, set_ylim
+from figure_setup import figure, save, set_ylim
 import numpy as np
 from run_logs import LABELS, RunError, diverged, load_run, readable
 
@@ -78,13 +78,13 @@ def legend_above(ax, ncol=2):
               handlelength=1.8, columnspacing=1.0)
 
 
-def save_both(fig, out, stem):
-    fig.tight_layout(pad=0.3)
-    save(fig, out / f"{stem}.png", out / f"{stem}.pdf")
+def save_all(fig, out, stem, pdf):
+    save(fig, *([out / f"{stem}.png"] + ([out / f"{stem}.pdf"] if pdf else [])))
 
 
-def fig2a_tracking(runs, out):
-    fig, ax = plt.subplots(figsize=(WIDTH, 2.5))
+def fig2a_tracking(runs, out, pdf):
+    fig = figure(WIDTH, 2.5, left=0.5, right=0.1, bottom=0.36, top=0.58)
+    ax = fig.subplots()
     ref = max(runs, key=lambda r: len(r["log"]["t"]))["log"]  # the longest log carries the whole reference
     for r in runs:
         ax.plot(r["log"]["t"], 1e3 * r["log"]["x"], label=r["label"], **r["style"])
@@ -94,11 +94,12 @@ def fig2a_tracking(runs, out):
     time_axis(ax, runs)
     ax.set_ylabel("x (mm)")
     legend_above(ax)
-    save_both(fig, out, "fig2a_tracking")
+    save_all(fig, out, "fig2a_tracking", pdf)
 
 
-def fig2b_control(runs, out):
-    fig, ax = plt.subplots(figsize=(WIDTH, 2.5))
+def fig2b_control(runs, out, pdf):
+    fig = figure(WIDTH, 2.5, left=0.55, right=0.1, bottom=0.36, top=0.58)
+    ax = fig.subplots()
     for r in runs:
         ax.plot(r["log"]["t"], r["log"]["u"], label=r["label"], **r["style"])
         mark_divergence(ax, r)
@@ -106,13 +107,15 @@ def fig2b_control(runs, out):
     time_axis(ax, runs)
     ax.set_ylabel("u (V)")
     legend_above(ax)
-    save_both(fig, out, "fig2b_control")
+    save_all(fig, out, "fig2b_control", pdf)
 
 
-def fig3a_error(runs, out):
+def fig3a_error(runs, out, pdf):
     """One panel per controller sharing t, each with its own y-scale: the errors differ by orders of magnitude.
     A diverged run's panel is scaled on its readable rows, with an inset of |e| over its whole duration."""
-    fig, axes = plt.subplots(len(runs), 1, figsize=(WIDTH, 0.5 + 1.35 * len(runs)), sharex=True, squeeze=False)
+    height = 0.5 + 1.35 * len(runs)
+    fig = figure(WIDTH, height, left=0.6, right=0.1, bottom=0.36, top=0.08, hspace=0.1)
+    axes = fig.subplots(len(runs), 1, sharex=True, squeeze=False)
     for ax, r in zip(axes[:, 0], runs):
         e = 1e3 * r["log"]["e"]
         ax.plot(r["log"]["t"], e, label=r["label"], **r["style"])
@@ -124,7 +127,7 @@ def fig3a_error(runs, out):
         ax.set_ylabel("e (mm)")
         ax.legend(loc="best")
     time_axis(axes[-1, 0], runs)
-    save_both(fig, out, "fig3a_error")
+    save_all(fig, out, "fig3a_error", pdf)
 
 
 def band_visible(ax, two_sigma):
@@ -133,14 +136,15 @@ def band_visible(ax, two_sigma):
     return two_sigma.size > 0 and 2.0 * np.median(two_sigma) >= VISIBLE * (hi - lo)
 
 
-def fig3b_disturbance(run, out, zoom_t0):
+def fig3b_disturbance(run, out, zoom_t0, pdf):
     """True d and d_hat over the run (top) and over a ZOOM_S window (middle, its interval shaded on top), with the
     2 sigma band where it can be seen; the estimation error d_hat - d against the band (bottom), where a band much
     narrower than d shows at all."""
     log = run["log"]
     t, d, d_hat, two_sigma = log["t"], log["d_true"], log["d_hat"], 2.0 * log["sigma_d"]
     t0 = min(zoom_t0, max(t[readable(run)][-1] - ZOOM_S, 0.0))  # a diverged run: the window ends before the blow-up
-    fig, (top, middle, bottom) = plt.subplots(3, 1, figsize=(WIDTH, 5.0))
+    fig = figure(WIDTH, 5.0, left=0.62, right=0.17, bottom=0.36, top=0.42, hspace=0.32)
+    top, middle, bottom = fig.subplots(3, 1)
     band_label = r"$\hat d \pm 2\sigma_d$"
     hidden = []
     for ax, shown in ((top, np.ones_like(t, dtype=bool)), (middle, (t >= t0) & (t <= t0 + ZOOM_S))):
@@ -179,27 +183,26 @@ def fig3b_disturbance(run, out, zoom_t0):
                     transform=bottom.transAxes, va="top", fontsize=7,
                     bbox=dict(facecolor="white", edgecolor="none", alpha=0.8, pad=1.0))
     bottom.set_xlabel("t (s)")
-    save_both(fig, out, "fig3b_disturbance")
+    save_all(fig, out, "fig3b_disturbance", pdf)
 
 
-def draw(folder, out, zoom):
+def draw(folder, out, zoom, pdf):
     """The figures of one compare folder into out; 2 when it holds no run."""
     runs = load(folder)
     if not runs:
         print(f"plot_figures: no {{{','.join(LABELS)}}}/log.csv in {folder}", file=sys.stderr)
         return 2
     out.mkdir(parents=True, exist_ok=True)
-    fig2a_tracking(runs, out)
-    fig2b_control(runs, out)
-    fig3a_error(runs, out)
+    fig2a_tracking(runs, out, pdf)
+    fig2b_control(runs, out, pdf)
+    fig3a_error(runs, out, pdf)
     written = ["fig2a_tracking", "fig2b_control", "fig3a_error"]
     gp = [r for r in runs if r["name"] == "smc-gp"]
     if gp:
-        fig3b_disturbance(gp[0], out, zoom)
+        fig3b_disturbance(gp[0], out, zoom, pdf)
         written.append("fig3b_disturbance")
     else:
         print(f"plot_figures: no smc-gp/log.csv in {folder}; fig3b_disturbance not drawn", file=sys.stderr)
-    print(f"plot_figures: wrote {', '.join(written)} (.png, .pdf) to {out}", file=sys.stderr)
     return 0
 
 
@@ -209,13 +212,14 @@ def main():
     p.add_argument("--out", type=pathlib.Path, help="folder for the figures (default: DIR; only with one DIR)")
     p.add_argument("--zoom", type=float, default=10.0, metavar="T0",
                    help=f"start of fig3b's {ZOOM_S:g} s window, s (default: 10)")
+    p.add_argument("--pdf", action="store_true", help="also write each figure as .pdf")
     a = p.parse_args()
     if a.out and len(a.dirs) > 1:
         p.error("--out takes one DIR: each DIR's figures go into it")
     status = 0
     for folder in a.dirs:
         try:
-            status = max(status, draw(folder, a.out or folder, a.zoom))
+            status = max(status, draw(folder, a.out or folder, a.zoom, a.pdf))
         except RunError as e:
             print(f"plot_figures: {e}", file=sys.stderr)
             status = 2
@@ -223,4 +227,4 @@ def main():
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    figure_setup.run(main)

@@ -5,9 +5,9 @@ FIT.csv has the columns t,u,y,y_sim; T_VALIDATION (s) is where the validation pa
 """
 import sys
 
+import figure_setup  # noqa: I100  (first: exits 3 without matplotlib, ehagp: "skipped")
+from figure_setup import figure, save
 import numpy as np
-
-from figure_setup import plt, save  # exits 3 without matplotlib (ehagp: "skipped")
 
 
 def main(argv):
@@ -16,7 +16,8 @@ def main(argv):
         return 2
     data = np.genfromtxt(argv[1], delimiter=",", names=True)
     t_val = float(argv[3])
-    fig, (ax_y, ax_e, ax_u) = plt.subplots(3, 1, sharex=True, figsize=(9, 7))
+    fig = figure(9.0, 7.0, left=0.8, right=0.2, bottom=0.5, top=0.35, hspace=0.12)
+    ax_y, ax_e, ax_u = fig.subplots(3, 1, sharex=True)
     ax_y.plot(data["t"], 1e3 * data["y"], lw=0.8, label="measured y")
     ax_y.plot(data["t"], 1e3 * data["y_sim"], lw=0.8, ls="--", label="simulated (identified plant)")
     ax_y.set_ylabel("position (mm)")
@@ -30,10 +31,9 @@ def main(argv):
         ax.axvline(t_val, color="k", lw=0.8, ls=":")
         ax.grid(alpha=0.3)
     ax_y.set_title("estimation | validation (dotted line)")
-    fig.tight_layout()
     save(fig, argv[2], dpi=110)
     return 0
 
 
 if __name__ == "__main__":
-    sys.exit(main(sys.argv))
+    figure_setup.run(main, sys.argv)

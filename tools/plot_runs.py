@@ -21,7 +21,7 @@ import pathlib
 import sys
 
 import figure_setup  # noqa: I100  (first: exits 3 without matplotlib)
-from figure_setup import plt, save, set_ylim
+from figure_setup import figure, save, set_ylim
 from run_logs import RunError, diverged, load_run, readable, run_folders
 
 PAPER = ("x", "u", "e", "d_hat")  # the panels of the paper's Figs. 2a, 2b, 3a, 3b
@@ -32,6 +32,9 @@ WIDTH = 7.0
 STACKED_WIDTH_PER_RUN = 3.2
 ROW = 1.6
 MARGIN = 0.7
+# Fixed margins, in: the panels' left edge (y tick labels and label), the overlaid legend's column on the right,
+# the t axis below, the first title above; the gap between rows holds the next panel's title.
+LEFT, RIGHT, RIGHT_STACKED, BOTTOM, TOP, ROW_GAP, COLUMN_GAP = 0.75, 1.75, 0.15, 0.42, 0.22, 0.36, 0.12
 
 
 def load_all(dirs, columns, labels):
@@ -102,8 +105,12 @@ def main():
     stacked = a.stacked and len(runs) > 1
     ncols = len(runs) if stacked else 1
     width = max(WIDTH, STACKED_WIDTH_PER_RUN * len(runs)) if stacked else WIDTH
-    fig, axes = plt.subplots(len(columns), ncols, figsize=(width, MARGIN + ROW * len(columns)), sharex=True,
-                             sharey="row" if stacked else False, squeeze=False)
+    right = RIGHT_STACKED if stacked else RIGHT
+    panel_h = (MARGIN + ROW * len(columns) - BOTTOM - TOP - ROW_GAP * (len(columns) - 1)) / len(columns)
+    panel_w = (width - LEFT - right - COLUMN_GAP * (ncols - 1)) / ncols
+    fig = figure(width, MARGIN + ROW * len(columns), left=LEFT, right=right, bottom=BOTTOM, top=TOP,
+                 hspace=ROW_GAP / panel_h, wspace=COLUMN_GAP / panel_w)
+    axes = fig.subplots(len(columns), ncols, sharex=True, sharey="row" if stacked else False, squeeze=False)
     for row, column in enumerate(columns):
         for col in range(ncols):
             shown = [runs[col]] if stacked else runs
@@ -118,7 +125,6 @@ def main():
             axes[0, col].set_title(run["label"], fontsize=8, loc="right", pad=2, color=colors[col])
     else:
         axes[0, 0].legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=7, frameon=False)
-    fig.tight_layout(pad=0.4)
     a.out.parent.mkdir(parents=True, exist_ok=True)
     save(fig, a.out, dpi=DPI)
     print(f"plot_runs: wrote {a.out} ({len(runs)} runs, {', '.join(columns)})", file=sys.stderr)
@@ -126,4 +132,4 @@ def main():
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    figure_setup.run(main)

@@ -16,8 +16,7 @@ def main(argv):
     if len(argv) != 3:
         print(__doc__, file=sys.stderr)
         return 2
-    sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-    from figure_setup import plt, save  # exits 3 without matplotlib (ehagp: "skipped")
+    from figure_setup import figure, save
 
     first, tuned, bad = [], [], [0, 0]
     with open(argv[1], newline="") as f:
@@ -27,7 +26,8 @@ def main(argv):
                     out.append(1e6 * float(row[f"{key}_rms_error_m"]))
                 else:
                     bad[i] += 1
-    fig, (ax1, ax2) = plt.subplots(1, 2, figsize=(6.5, 2.6))
+    fig = figure(6.5, 2.6, left=0.62, right=0.12, bottom=0.45, top=0.3, wspace=0.45)
+    ax1, ax2 = fig.subplots(1, 2)
     ax1.boxplot([first, tuned], showfliers=False)
     ax1.set_xticks([1, 2], ["first guess", "tuned"])
     for i, values in enumerate((first, tuned)):
@@ -45,10 +45,11 @@ def main(argv):
     ax2.set_xlabel("first guess RMS (µm)")
     ax2.set_ylabel("tuned RMS (µm)")
     ax2.set_title("the same plant, before and after")
-    fig.tight_layout()
     save(fig, argv[2])
     return 0
 
 
 if __name__ == "__main__":
-    sys.exit(main(sys.argv))
+    sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+    import figure_setup  # exits 3 without matplotlib (ehagp: "skipped")
+    figure_setup.run(main, sys.argv)

@@ -68,7 +68,8 @@ std::string plant_toml(const OutputErrorFit& fit, const LinearCoefficients& a, c
   return os.str();
 }
 
-void draw(const Experiment& e, const OutputErrorFit& fit, const std::string& png) {
+// The measured-vs-simulated figure; kInterrupted when Ctrl-C, SIGTERM or SIGHUP stopped it.
+FigureResult draw(const Experiment& e, const OutputErrorFit& fit, const std::string& png) {
   const std::string csv = fs::path(png).replace_extension(".csv").string();
   {
     AtomicFile out(csv);
@@ -84,9 +85,10 @@ void draw(const Experiment& e, const OutputErrorFit& fit, const std::string& png
       std::cerr, "identify");
   if (drawn != FigureResult::kDrawn) {
     std::cerr << "identify: the figure was not drawn; the data are in " << csv << "\n";
-    return;
+    return drawn;
   }
   std::cerr << "identify: measured vs simulated in " << png << " (data " << csv << ")\n";
+  return drawn;
 }
 
 int identify(const IdentifyOptions& o) {
@@ -126,8 +128,9 @@ int identify(const IdentifyOptions& o) {
   std::printf("\n");
   write_file_atomically(o.out, plant_toml(fit, a, o, o.validation_fraction, e.rows()));
   std::cerr << "identify: wrote " << o.out << " (load it with --config " << o.out << ")\n";
-  draw(e, fit, o.plot.empty() ? fs::path(o.out).replace_extension("").string() + "_fit.png" : o.plot);
-  return kExitOk;
+  const FigureResult figure =
+      draw(e, fit, o.plot.empty() ? fs::path(o.out).replace_extension("").string() + "_fit.png" : o.plot);
+  return figure == FigureResult::kInterrupted ? kExitInterrupted : kExitOk;
 }
 
 }  // namespace

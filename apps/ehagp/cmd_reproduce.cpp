@@ -12,6 +12,7 @@
 #include "ehagp/io/config_file.hpp"
 #include "ehagp/plant/eha_params.hpp"
 #include "experiment.hpp"
+#include "figure_flags.hpp"
 #include "interrupt.hpp"
 
 namespace ehagp::cli {
@@ -21,6 +22,7 @@ namespace {
 struct ReproduceOptions {
   std::string out = "out/reproduce";
   bool no_figures = false;
+  bool pdf = false;
 };
 
 // The run of the controller with that compensator (Metrics::controller holds its name in controller_table()).
@@ -55,17 +57,19 @@ std::string scenario_changes(const Scenario& literal, const Scenario& tuned) {
 
 // One warning per run whose plant left the valid range of the orifice law
 // (eq. 2: Ps - sgn(xv) PL < 0, the square root clamped at 0): its numbers
-// hold for the clamped model, not for a real valve. Empty when none did.
-std::string sqrt_clamp_warnings(const std::vector<Metrics>& runs) {
+// hold for the clamped model, not for a real valve. Each line is
+// prefix + "scenario / controller: " + the warning; empty when no run clamped.
+std::string sqrt_clamp_warnings(const std::vector<Metrics>& runs, const std::string& prefix, bool markdown) {
   std::string out;
   for (const Metrics& m : runs) {
     if (m.sqrt_clamps == 0) continue;
-    out += "- **Warning**: " + markdown_cell(m.scenario) + " / " + markdown_cell(m.controller) + ": " +
-           std::to_string(m.sqrt_clamps) +
+    out += prefix + (markdown ? markdown_cell(m.scenario) + " / " + markdown_cell(m.controller)
+                              : m.scenario + " / " + m.controller) +
+           ": " + std::to_string(m.sqrt_clamps) +
            " plant evaluations had Ps - sgn(xv) PL < 0, where the square root of eq. (2) was clamped at 0; "
            "this run's numbers hold for the clamped model only.\n";
   }
-  return out.empty() ? out : out + "\n";
+  return out;
 }
 
 std::string literal_section(const Scenario& s, const std::vector<Metrics>& runs) {
@@ -136,24 +140,28 @@ int reproduce(const ReproduceOptions& o) {
   std::vector<std::string> dirs;
   for (const Scenario* s : {&literal, &tuned}) {
     dirs.push_back((fs::path(o.out) / s->name).string());
-    CompareResult r = compare_to_dir(*s, dirs.back(), stop, false, std::cerr);
+    CompareResult r = compare_to_dir(*s, dirs.back(), stop, Figures::kNone, std::cerr);
     (s == &literal ? literal_runs : tuned_runs) = r.runs;
     all.insert(all.end(), r.runs.begin(), r.runs.end());
   }
   // Both scenarios' figures by one Python process (one start of matplotlib).
-  const FigureResult figures = o.no_figures || stop.load() ? FigureResult::kNotAsked : draw_figures(dirs, stop, std::cerr);
+  const Figures formats = figure_formats(o.no_figures, o.pdf);
+  const FigureResult figures =
+      formats == Figures::kNone || stop.load() ? FigureResult::kNotAsked : draw_figures(dirs, formats, stop, std::cerr);
   const bool figures_failed = figures == FigureResult::kFailed;
   if (stop.load()) {
     std::cerr << "reproduce: interrupted; the runs finished so far are in " << o.out << "\n";
     return kExitInterrupted;
   }
   const std::string table = metrics_table(all);
+  std::string report_warnings = sqrt_clamp_warnings(all, "- **Warning**: ", true);
+  if (!report_warnings.empty()) report_warnings += "\n";
   std::ostringstream report;
   report << "# Reproduction of Baumann, Lima, Bessa (COBEM 2019)\n\n"
          << "Written by `ehagp reproduce --out " << o.out << "`; every number below comes from the logs in this "
          << "folder (`<scenario>/<controller>/log.csv`, `metrics.json`).\n\n"
          << "## Results\n\n" << table << "\nThe columns, as `ehagp schema --json` lists them:\n\n"
-         << metrics_table_legend() << "\n" << sqrt_clamp_warnings(all)
+         << metrics_table_legend() << "\n" << report_warnings
          << literal_section(literal, literal_runs) << tuned_section(literal, tuned, tuned_runs)
          << "## Figures (scenario `" << tuned.name << "`)\n\n";
   for (const std::string& f : figure_stems()) report << "![" << f << "](" << tuned.name << "/" << f << ".png)\n";
@@ -161,7 +169,7 @@ int reproduce(const ReproduceOptions& o) {
   fs::create_directories(o.out);
   write_file_atomically((fs::path(o.out) / "report.md").string(), report.str());
   std::cout << table;
-  std::cerr << "reproduce: wrote " << o.out << "/report.md\n";
+  std::cerr << sqrt_clamp_warnings(all, "reproduce: warning: ", false) << "reproduce: wrote " << o.out << "/report.md\n";
   return figures_failed ? kExitFailure : kExitOk;
 }
 
@@ -171,7 +179,7 @@ void add_reproduce_command(CLI::App& app, Action& action) {
   auto opts = std::make_shared<ReproduceOptions>();
   CLI::App* cmd = app.add_subcommand("reproduce", "the paper's comparison on cobem2019 and cobem2019-tuned, with report.md");
   cmd->add_option("--out", opts->out, "output folder")->capture_default_str();
-  cmd->add_flag("--no-figures", opts->no_figures, "skip the figures");
+  add_figure_flags(*cmd, opts->no_figures, opts->pdf);
   cmd->callback([opts, &action] { action = [opts] { return reproduce(*opts); }; });
 }
 

@@ -7,6 +7,7 @@
 #include "ehagp/common/text.hpp"
 #include "ehagp/io/errors.hpp"
 #include "experiment.hpp"
+#include "figure_flags.hpp"
 #include "interrupt.hpp"
 #include "output_size.hpp"
 #include "scenario_options.hpp"
@@ -26,6 +27,7 @@ struct CompareOptions {
   std::string out = "out/compare";
   std::vector<std::string> controllers;  // empty: every controller
   bool no_figures = false;
+  bool pdf = false;
   bool force = false;
 };
 
@@ -78,7 +80,7 @@ int compare(const CompareOptions& o) {
   check_output_size(static_cast<double>(runs * s.simulation.tick_count()), kLogRowBytes, o.force,
                     o.out + "/<controller>/log.csv");
   const auto& stop = install_interrupt_handler();
-  const CompareResult r = compare_to_dir(s, o.out, stop, !o.no_figures, std::cerr, o.scenario.sets, o.controllers);
+  const CompareResult r = compare_to_dir(s, o.out, stop, figure_formats(o.no_figures, o.pdf), std::cerr, o.scenario.sets, o.controllers);
   std::cout << metrics_table(r.runs);
   report_stops(r.runs, o.out, true);
   if (stop.load() || r.figures == FigureResult::kInterrupted) {
@@ -110,7 +112,7 @@ void add_compare_command(CLI::App& app, Action& action) {
   cmd->add_option("--controllers", opts->controllers,
                   "comma-separated, of " + join_names(names_in(controller_table())) + " (default: all of them)")
       ->delimiter(',');
-  cmd->add_flag("--no-figures", opts->no_figures, "skip the figures");
+  add_figure_flags(*cmd, opts->no_figures, opts->pdf);
   add_force_flag(*cmd, opts->force);
   cmd->callback([opts, &action] { action = [opts] { return compare(*opts); }; });
 }

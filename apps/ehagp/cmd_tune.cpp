@@ -148,8 +148,7 @@ int tune(const TuneOptions& o) {
   std::cout << tune_table(summary.rows);
   std::printf("tune: %zu candidates, %.1f s; wrote %s (run it with `ehagp run --config %s`)\n", result.trials.size(),
               summary.wall_time_s, o.out.c_str(), o.out.c_str());
-  write_tune_report(o.out, summary);
-  return kExitOk;
+  return write_tune_report(o.out, summary) == FigureResult::kInterrupted ? kExitInterrupted : kExitOk;
 }
 
 }  // namespace

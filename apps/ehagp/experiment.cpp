@@ -34,7 +34,7 @@ Metrics run_to_dir(const Scenario& scenario, const std::string& dir, const std::
 }
 
 CompareResult compare_to_dir(const Scenario& scenario, const std::string& dir, const std::atomic<bool>& stop,
-                             bool figures, std::ostream& log, const std::vector<std::string>& overrides,
+                             Figures figures, std::ostream& log, const std::vector<std::string>& overrides,
                              const std::vector<std::string>& controllers) {
   scenario.validate();
   for (auto it = controllers.begin(); it != controllers.end(); ++it) {
@@ -64,7 +64,7 @@ CompareResult compare_to_dir(const Scenario& scenario, const std::string& dir, c
     select_controller(s, name);
     out.runs.push_back(run_to_dir(s, (fs::path(dir) / name).string(), stop, overrides));
   }
-  if (figures && !stop.load()) out.figures = draw_figures({dir}, stop, log);
+  if (figures != Figures::kNone && !stop.load()) out.figures = draw_figures({dir}, figures, stop, log);
   return out;
 }
 
@@ -113,7 +113,8 @@ std::string metrics_table(const std::vector<Metrics>& runs) {
       status = "interrupted";
     }
     os << "| " << markdown_cell(m.scenario) << " | " << markdown_cell(m.controller) << " |";
-    for (const char* name : kTableMetrics) os << " " << cell(m, name) << " |";
+    // A diverged run's statistics cover its blow-up, not a result: "—" (its metrics.json keeps them).
+    for (const char* name : kTableMetrics) os << " " << (m.diverged ? "—" : cell(m, name)) << " |";
     os << " " << status << " |\n";
   }
   return os.str();
@@ -129,8 +130,11 @@ std::string metrics_table_legend() {
   return out;
 }
 
-FigureResult draw_figures(const std::vector<std::string>& dirs, const std::atomic<bool>& stop, std::ostream& log) {
-  const FigureResult r = run_figure_script("plot_figures.py", dirs, stop, log, "figures");
+FigureResult draw_figures(const std::vector<std::string>& dirs, Figures formats, const std::atomic<bool>& stop,
+                          std::ostream& log) {
+  std::vector<std::string> args = dirs;
+  if (formats == Figures::kPngPdf) args.emplace_back("--pdf");
+  const FigureResult r = run_figure_script("plot_figures.py", args, stop, log, "figures");
   if (r == FigureResult::kDrawn) {
     for (const std::string& dir : dirs) log << "figures: written to " << dir << "\n";
   }

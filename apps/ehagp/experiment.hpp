@@ -25,26 +25,28 @@ struct CompareResult {
 
 // Runs the controllers (smc, smc-gp, smc-oracle, or only those named in
 // controllers when it is not empty) on the scenario into DIR/<controller>/,
-// then draws the figures into DIR when asked and possible. First removes what
+// then draws the figures into DIR when asked (PNG, and PDF too with kPngPdf) and possible. First removes what
 // an earlier compare left in DIR (every controller's log.csv and metrics.json,
 // the figures, stale *.partial files), so a failed or interrupted compare never
 // leaves a mix of new and old results. Throws ConfigError for a name in
 // controllers that is not a controller.
 CompareResult compare_to_dir(const Scenario& scenario, const std::string& dir, const std::atomic<bool>& stop,
-                             bool figures, std::ostream& log, const std::vector<std::string>& overrides = {},
+                             Figures figures, std::ostream& log, const std::vector<std::string>& overrides = {},
                              const std::vector<std::string>& controllers = {});
 
-// A Markdown table of the main metrics, one row per run.
+// A Markdown table of the main metrics, one row per run; a diverged run's metric cells are "—" and its
+// status "diverged at t = ... s" (its metrics.json keeps the numbers up to the divergence).
 std::string metrics_table(const std::vector<Metrics>& runs);
 // What each column of metrics_table means, with its unit (from the metrics schema): a Markdown list.
 std::string metrics_table_legend();
 
 // Runs tools/plot_figures.py once on every compare folder of dirs (one Python
-// process for all of them; figure_script.hpp). Says on log how to get
-// matplotlib when it is missing (kSkipped).
-FigureResult draw_figures(const std::vector<std::string>& dirs, const std::atomic<bool>& stop, std::ostream& log);
+// process for all of them; figure_script.hpp), with --pdf for kPngPdf. Says on
+// log how to get matplotlib when it is missing (kSkipped).
+FigureResult draw_figures(const std::vector<std::string>& dirs, Figures formats, const std::atomic<bool>& stop,
+                          std::ostream& log);
 
-// The figures tools/plot_figures.py draws (each as .png and .pdf).
+// The figures tools/plot_figures.py draws (each as .png, and .pdf when asked).
 const std::vector<std::string>& figure_stems();
 
 // Removes DIR's regular files named *.partial (left by a killed run); returns how many.

@@ -13,6 +13,9 @@ namespace ehagp::cli {
 
 enum class FigureResult { kNotAsked, kDrawn, kSkipped, kFailed, kInterrupted };
 
+// Which figures a command draws: none (--no-figures), PNG (the default) or PNG and PDF (--pdf); figure_flags.hpp.
+enum class Figures { kNone, kPng, kPngPdf };
+
 // The exit status of tools/plot_figures.py and tools/plot_runs.py without matplotlib.
 inline constexpr int kFigureScriptNoMatplotlib = 3;
 

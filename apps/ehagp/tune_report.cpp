@@ -38,7 +38,7 @@ std::string tune_table(const std::vector<TuneRow>& rows) {
   return os.str();
 }
 
-void write_tune_report(const std::string& out, const TuneSummary& s) {
+FigureResult write_tune_report(const std::string& out, const TuneSummary& s) {
   const std::string stem = stem_of(out);
   const std::string csv = stem + "_robustness.csv";
   const std::string png = stem + "_robustness.png";
@@ -96,10 +96,9 @@ void write_tune_report(const std::string& out, const TuneSummary& s) {
      << "`, drawn by tools/plot_tune.py).\n";
   write_file_atomically(stem + "_report.md", os.str());
   std::cerr << "tune: report in " << stem << "_report.md\n";
-  if (run_figure_script("plot_tune.py", {csv, png}, install_interrupt_handler(), std::cerr, "tune") ==
-      FigureResult::kDrawn) {
-    std::cerr << "tune: robustness figure in " << png << " (data " << csv << ")\n";
-  }
+  const FigureResult figure = run_figure_script("plot_tune.py", {csv, png}, install_interrupt_handler(), std::cerr, "tune");
+  if (figure == FigureResult::kDrawn) std::cerr << "tune: robustness figure in " << png << " (data " << csv << ")\n";
+  return figure;
 }
 
 }  // namespace ehagp::cli

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "ehagp/tune/search.hpp"
+#include "figure_script.hpp"
 
 namespace ehagp::cli {
 
@@ -33,6 +34,7 @@ std::string tune_table(const std::vector<TuneRow>& rows);
 
 // Writes OUT_report.md, OUT_robustness.csv and (when it can) OUT_robustness.png,
 // OUT being `out` without its extension. Throws std::runtime_error on I/O failures.
-void write_tune_report(const std::string& out, const TuneSummary& summary);
+// Returns the figure's result: kInterrupted when Ctrl-C, SIGTERM or SIGHUP stopped it.
+FigureResult write_tune_report(const std::string& out, const TuneSummary& summary);
 
 }  // namespace ehagp::cli

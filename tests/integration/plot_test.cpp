@@ -100,5 +100,30 @@ TEST_F(PlotCommand, CompareControllersRunsExactlyThose) {
   EXPECT_EQ(cli({"compare", "--controllers", "smc,smc", "--out", "d"}).code, 2);
 }
 
+// Issue 25 item 1: the figures are PNG only unless --pdf, and two draws of the same runs give the same bytes
+// (fixed layout, no timestamps), for the PNGs and the PDFs alike.
+TEST_F(PlotCommand, FiguresArePngUnlessPdfAndTheSameBytesEachTime) {
+  if (!python_with_matplotlib()) GTEST_SKIP() << "no /usr/bin/python3 with matplotlib";
+  for (const char* out : {"a", "b"}) {
+    const CliResult r = cli({"compare", "--set", "simulation.duration_s=3", "--out", out, "--pdf"});
+    ASSERT_EQ(r.code, 0) << r.err;
+  }
+  const CliResult png = cli({"compare", "--set", "simulation.duration_s=3", "--out", "c"});
+  ASSERT_EQ(png.code, 0) << png.err;
+  for (const char* stem : {"fig2a_tracking", "fig2b_control", "fig3a_error", "fig3b_disturbance"}) {
+    for (const char* ext : {".png", ".pdf"}) {
+      const std::string name = std::string(stem) + ext;
+      const std::string a = slurp(work_ / "a" / name);
+      ASSERT_GT(a.size(), 1000U) << name;
+      EXPECT_TRUE(a == slurp(work_ / "b" / name)) << name << " differs between two draws of the same runs";
+    }
+    EXPECT_TRUE(slurp(work_ / "c" / (std::string(stem) + ".png")) == slurp(work_ / "a" / (std::string(stem) + ".png")))
+        << stem;
+    EXPECT_FALSE(fs::exists(work_ / "c" / (std::string(stem) + ".pdf"))) << stem << ".pdf written without --pdf";
+  }
+  EXPECT_EQ(slurp(work_ / "a" / "fig2a_tracking.pdf").substr(0, 5), "%PDF-");
+  EXPECT_EQ(cli({"compare", "--no-figures", "--pdf", "--out", "d"}).code, 2);
+}
+
 }  // namespace
 }  // namespace ehagp::test

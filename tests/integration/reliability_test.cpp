@@ -69,6 +69,30 @@ TEST_F(Reliability, SignalDuringFiguresIsForwardedAndHonoured) {
   }
 }
 
+// Issue 24 item 11: Ctrl-C while identify draws its figure ends it and exits 130 (it exited 0: the
+// interruption was taken for a figure that could not be drawn).
+TEST_F(Reliability, CtrlCDuringIdentifysFigureExits130) {
+  ASSERT_EQ(cli({"excite", "--out", "u.csv", "--duration", "6", "--rate", "500", "--f-max", "100"}).code, 0);
+  const CliResult s = cli({"simulate", "--input", "u.csv", "--out", "x.csv", "--hold-gain", "60", "--set",
+                           "simulation.sim_rate_hz=1000"});
+  ASSERT_EQ(s.code, 0) << s.err;
+  const fs::path tools = root_ / "tools";
+  fs::create_directory(tools);
+  write_text(tools / "plot_identify.py",
+             "import os, time\nopen('script.pid', 'w').write(str(os.getpid()))\ntime.sleep(60)\n");
+  const CliRun run{{"identify", "x.csv", "--out", "plant.toml"}, work_, {{"EHAGP_TOOLS_DIR", tools.string()}},
+                   RLIM_INFINITY, 0};
+  const pid_t pid = start_cli(run);
+  const fs::path pid_file = work_ / "script.pid";
+  ASSERT_TRUE(eventually([&] { return fs::exists(pid_file) && !slurp(pid_file).empty(); }));
+  kill(pid, SIGINT);
+  const int code = wait_cli(pid, std::chrono::seconds(20));
+  EXPECT_EQ(code, 130) << collect(run, code).err;
+  const pid_t script = std::stoi(slurp(pid_file));
+  EXPECT_TRUE(eventually([&] { return kill(script, 0) != 0; }, std::chrono::milliseconds(5000)));
+  EXPECT_TRUE(fs::exists(work_ / "plant.toml"));  // written before the figure: what was done is kept
+}
+
 // Item 2: a FIFO stays a FIFO and receives the output.
 TEST_F(Reliability, FifoOutputIsWrittenNotReplaced) {
   write_text(work_ / "u.csv", kVoltage);

@@ -64,6 +64,29 @@ TEST(TuneCli, SameSeedSameBytesAndTheFileRuns) {
   fs::remove_all(root);
 }
 
+// Issue 24 item 11: Ctrl-C while tune draws its figure ends it and exits 130 (it exited 0).
+TEST(TuneCli, CtrlCDuringTheFigureExits130) {
+  const fs::path root = scratch("tune_sigint");
+  fs::create_directories(root / "work");
+  fs::create_directories(root / "tools");
+  write_text(root / "work" / "plant.toml", plant_toml());
+  write_text(root / "tools" / "plot_tune.py",
+             "import os, time\nopen('script.pid', 'w').write(str(os.getpid()))\ntime.sleep(60)\n");
+  const CliRun run{.args = {"tune", "--plant", "plant.toml", "--rate", "100", "--set", "simulation.duration_s=3",
+                            "--draws", "1", "--candidates", "1", "--jobs", "1", "--out", "tuned.toml"},
+                   .cwd = root / "work",
+                   .env = {{"EHAGP_TOOLS_DIR", (root / "tools").string()}}};
+  const pid_t pid = test::start_cli(run);
+  const fs::path pid_file = root / "work" / "script.pid";
+  ASSERT_TRUE(test::eventually([&] { return fs::exists(pid_file) && !slurp(pid_file).empty(); },
+                               std::chrono::milliseconds(120000)));
+  kill(pid, SIGINT);
+  const int code = test::wait_cli(pid, std::chrono::seconds(20));
+  EXPECT_EQ(code, 130) << test::collect(run, code).err;
+  EXPECT_TRUE(fs::exists(root / "work" / "tuned_report.md"));  // written before the figure
+  fs::remove_all(root);
+}
+
 TEST(TuneCli, BadInputsExitTwo) {
   const fs::path root = scratch("tune_bad");
   struct Case {

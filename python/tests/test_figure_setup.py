@@ -1,0 +1,136 @@
+"""tools/figure_setup.py, the figure saver of every ehagp figure script (issue 24 item 11, issue 25 item 1):
+round two's output rule on the Python side (a symbolic link is written through, never replaced; a FIFO or a
+character device is written in place; a directory is refused with exit 2), no .partial left by SIGTERM, SIGHUP or
+Ctrl-C in the middle of a save (exit 130), and the same bytes from the same figure."""
+import os
+import pathlib
+import signal
+import stat
+import subprocess
+import sys
+import threading
+
+import pytest
+
+TOOLS = pathlib.Path(__file__).resolve().parents[2] / "tools"
+pytest.importorskip("matplotlib")
+
+# A figure script in miniature: one line plot saved to argv[1]; with argv[2] = a signal name, the figure's drawing
+# sends that signal to its own process, so it arrives in the middle of savefig, as a Ctrl-C or a kill would.
+SCRIPT = f"""
+import os, signal, sys
+sys.path.insert(0, {str(TOOLS)!r})
+import figure_setup
+from figure_setup import figure, save
+from matplotlib.artist import Artist
+
+class Kill(Artist):
+    def draw(self, renderer):
+        os.kill(os.getpid(), getattr(signal, sys.argv[2]))
+
+def main():
+    fig = figure(3.0, 2.0, left=0.5, right=0.1, bottom=0.4, top=0.1)
+    ax = fig.subplots()
+    ax.plot([0, 1, 2], [0, 1, 4])
+    if len(sys.argv) > 2:
+        ax.add_artist(Kill())
+    save(fig, sys.argv[1])
+    return 0
+
+figure_setup.run(main)
+"""
+
+
+def draw(tmp_path, out, interrupt=None, timeout=60):
+    script = tmp_path / "draw.py"
+    script.write_text(SCRIPT)
+    args = [sys.executable, str(script), str(out)] + ([interrupt] if interrupt else [])
+    return subprocess.run(args, capture_output=True, text=True, timeout=timeout)
+
+
+@pytest.mark.parametrize("suffix", [".png", ".pdf"])
+def test_the_same_figure_gives_the_same_bytes(tmp_path, suffix):
+    a, b = tmp_path / f"a{suffix}", tmp_path / f"b{suffix}"
+    assert draw(tmp_path, a).returncode == 0
+    assert draw(tmp_path, b).returncode == 0
+    assert a.read_bytes() == b.read_bytes()
+    assert a.read_bytes()[:4] == (b"\x89PNG" if suffix == ".png" else b"%PDF")
+
+
+def test_a_symlink_is_written_through_not_replaced(tmp_path):
+    target = tmp_path / "real.png"
+    target.write_bytes(b"old")
+    link = tmp_path / "link.png"
+    link.symlink_to("real.png")
+    r = draw(tmp_path, link)
+    assert r.returncode == 0, r.stderr
+    assert link.is_symlink() and os.readlink(link) == "real.png"
+    assert target.read_bytes()[:4] == b"\x89PNG"
+    assert not list(tmp_path.glob("*.partial"))
+
+
+def test_a_dangling_symlink_creates_its_target(tmp_path):
+    link = tmp_path / "link.png"
+    link.symlink_to("sub_target.png")
+    assert draw(tmp_path, link).returncode == 0
+    assert link.is_symlink() and (tmp_path / "sub_target.png").read_bytes()[:4] == b"\x89PNG"
+
+
+def test_a_fifo_receives_the_figure_and_stays_a_fifo(tmp_path):
+    fifo = tmp_path / "f.png"
+    os.mkfifo(fifo)
+    received = []
+    reader = threading.Thread(target=lambda: received.append(fifo.read_bytes()))
+    reader.start()
+    r = draw(tmp_path, fifo)
+    reader.join(30)
+    assert r.returncode == 0, r.stderr
+    assert stat.S_ISFIFO(os.lstat(fifo).st_mode)
+    assert received and received[0][:4] == b"\x89PNG"
+    assert not (tmp_path / "f.png.partial").exists()
+
+
+def test_dev_null_is_written_not_replaced(tmp_path):
+    r = draw(tmp_path, "/dev/null")
+    assert r.returncode == 0, r.stderr
+    assert stat.S_ISCHR(os.stat("/dev/null").st_mode)
+
+
+def test_a_directory_is_refused_with_exit_2(tmp_path):
+    out = tmp_path / "d.png"
+    out.mkdir()
+    r = draw(tmp_path, out)
+    assert r.returncode == 2
+    assert "is a directory" in r.stderr and "Traceback" not in r.stderr
+    assert out.is_dir() and not list(out.iterdir())
+
+
+@pytest.mark.parametrize("sig", ["SIGTERM", "SIGHUP", "SIGINT"])
+@pytest.mark.parametrize("suffix", [".png", ".pdf"])
+def test_a_signal_during_the_save_leaves_nothing_and_exits_130(tmp_path, sig, suffix):
+    out = tmp_path / f"plot{suffix}"
+    r = draw(tmp_path, out, interrupt=sig)
+    assert r.returncode == 130, r.stderr
+    assert "interrupted" in r.stderr and "Traceback" not in r.stderr
+    assert not out.exists()
+    assert not list(tmp_path.glob("*.partial")), list(tmp_path.iterdir())
+
+
+def test_a_signal_keeps_the_previous_figure(tmp_path):
+    out = tmp_path / "plot.pdf"
+    out.write_bytes(b"previous")
+    assert draw(tmp_path, out, interrupt="SIGTERM").returncode == 130
+    assert out.read_bytes() == b"previous"
+
+
+def test_the_scripts_import_no_pyplot():
+    code = (f"import sys; sys.path.insert(0, {str(TOOLS)!r}); sys.argv = ['x']; "
+            "import plot_figures, plot_runs, plot_identify, plot_tune; "
+            "print('matplotlib.pyplot' in sys.modules)")
+    r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=60)
+    assert r.returncode == 0, r.stderr
+    assert r.stdout.strip() == "False"
+
+
+if __name__ == "__main__":
+    sys.exit(pytest.main([__file__, "-q"]))
