@@ -1,4 +1,6 @@
 # The README's two commands are `make demo` and `make test`; everything else is a helper.
+# No "Entering/Leaving directory" lines from the gmake that cmake --build runs.
+MAKEFLAGS += --no-print-directory
 .PHONY: deps configure build test install test-sanitize test-threads demo figures results experiments bench clean clean-out
 
 deps:
@@ -38,7 +40,9 @@ fuzz: deps
 lint: configure
 	@bash scripts/lint.sh
 
-demo: build
+# The CLI only, its progress in a few lines (scripts/quiet_build.sh), then the reproduction.
+demo: configure
+	@bash scripts/quiet_build.sh release ehagp_cli
 	@build/release/bin/ehagp reproduce --out out/reproduce
 
 # The README's figures: the tuned scenario's four figures from a fresh reproduce.

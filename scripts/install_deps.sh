@@ -25,7 +25,6 @@ if [ "${#missing[@]}" -eq 0 ]; then
   exit 0
 fi
 
-echo "install_deps: installing ${missing[*]}" >&2
 sudo_cmd=()
 if [ "$(id -u)" -ne 0 ]; then
   if command -v sudo >/dev/null 2>&1; then sudo_cmd=(sudo); else
@@ -33,6 +32,17 @@ if [ "$(id -u)" -ne 0 ]; then
     exit 1
   fi
 fi
+# apt's and dpkg's output (hundreds of lines) goes to a log; the terminal gets one line,
+# or on a failure the log's last lines.
+log="${TMPDIR:-/tmp}/ehagp-install-deps.log"
+echo "install_deps: installing ${#missing[@]} Debian packages and their dependencies (log: $log)" >&2
+start=$(date +%s)
 export DEBIAN_FRONTEND=noninteractive
-"${sudo_cmd[@]}" apt-get update -qq
-"${sudo_cmd[@]}" apt-get install -y --no-install-recommends "${missing[@]}"
+if ! { "${sudo_cmd[@]}" apt-get update -qq &&
+       "${sudo_cmd[@]}" apt-get install -y -q --no-install-recommends "${missing[@]}"; } > "$log" 2>&1; then
+  echo "install_deps: apt-get failed; the last lines of $log:" >&2
+  tail -n 25 "$log" >&2
+  exit 1
+fi
+installed=$(grep -c '^Setting up ' "$log" || true)
+echo "install_deps: installed ${missing[*]} ($installed packages with dependencies) in $(( $(date +%s) - start )) s" >&2

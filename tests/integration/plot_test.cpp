@@ -125,5 +125,22 @@ TEST_F(PlotCommand, FiguresArePngUnlessPdfAndTheSameBytesEachTime) {
   EXPECT_EQ(cli({"compare", "--no-figures", "--pdf", "--out", "d"}).code, 2);
 }
 
+// Issue 25: a diverged run's statistics are not results: reproduce's table (terminal and report.md) shows them
+// as "—" beside "diverged at t = ..." (README's table: the literal SMC+GP diverges at 3.66 s), and the runs whose
+// square root of eq. (2) was clamped are named on the terminal as in the report.
+TEST_F(PlotCommand, ReproduceShowsADivergedRunAsDashesAndWarnsOfClampsOnTheTerminal) {
+  const CliResult r = cli({"reproduce", "--no-figures", "--out", "r"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  const std::string dashes = " — | — | — | — | — | — | — | diverged at t = 3.66 s |";
+  EXPECT_NE(r.out.find("| cobem2019 | smc-gp |" + dashes), std::string::npos) << r.out;
+  const std::string report = slurp(work_ / "r" / "report.md");
+  EXPECT_NE(report.find("| cobem2019 | smc-gp |" + dashes), std::string::npos) << report;
+  EXPECT_EQ(r.out.find("| cobem2019-tuned | smc-gp | —"), std::string::npos) << r.out;  // completed: numbers
+  EXPECT_NE(r.err.find("reproduce: warning: cobem2019 / smc-gp: "), std::string::npos) << r.err;
+  EXPECT_NE(report.find("- **Warning**: cobem2019 / smc-gp: "), std::string::npos) << report;
+  EXPECT_EQ(r.err.find("cobem2019-tuned / smc-gp"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.rfind("reproduce: wrote r/report.md"), std::string::npos) << r.err;
+}
+
 }  // namespace
 }  // namespace ehagp::test
