@@ -8,9 +8,12 @@
 3. OnlineGp at N = 500 from Python (add + predict per pair, steady state) vs
    scikit-learn's refit on the same 500 pairs + predict;
 4. a Dask sweep on a LocalCluster of 2 worker processes vs `ehagp sweep --jobs 2`
-   (configs/sweeps/throughput.toml, 64 runs): overhead per run.
+   (configs/sweeps/throughput.toml, 64 runs; or --dask-runs N: N runs of --dask-duration
+   seconds of cobem2019-tuned SMC+GP, issue 25's row is 2000 runs of 10 s): runs/s and
+   overhead per run, --rounds times alternately.
 
     PYTHONPATH=build/release/python /usr/bin/python3 bench/python_bench.py [--skip-dask]
+    PYTHONPATH=build/release/python /usr/bin/python3 bench/python_bench.py --only-dask --dask-runs 2000 --rounds 3
 """
 
 import argparse
@@ -111,35 +114,63 @@ def bench_gp():
           f"scikit-learn refit + predict: {1e3 * sk:.2f} ms ({sk / ours:.0f}x)")
 
 
-def bench_dask():
+SPEC = """[sweep]
+name = "dask-bench"
+description = "{runs} runs of {duration} s of cobem2019-tuned, SMC+GP, for runs/s"
+base = "cobem2019-tuned"
+controllers = ["smc-gp"]
+seed = 1
+samples = {runs}
+
+[set]
+sensor.noise_std_m = 1e-6
+simulation.duration_s = {duration}
+
+[random]
+sensor.seed = {{ dist = "integer", low = 1, high = 1000000000 }}
+"""
+
+
+def bench_dask(runs, duration, rounds):
     import distributed
-    spec = ROOT / "configs" / "sweeps" / "throughput.toml"
     with tempfile.TemporaryDirectory() as d:
-        t0 = time.perf_counter()
-        subprocess.run([str(BIN / "ehagp"), "sweep", str(spec), "--jobs", "2", "--quiet", "--out", f"{d}/cli"],
-                       check=True, capture_output=True)
-        cli = time.perf_counter() - t0
+        if runs:
+            spec = pathlib.Path(d) / "spec.toml"
+            spec.write_text(SPEC.format(runs=runs, duration=duration))
+        else:
+            spec = ROOT / "configs" / "sweeps" / "throughput.toml"
         with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True, host="127.0.0.1",
                                       dashboard_address=None) as cluster, distributed.Client(cluster) as client:
             client.run(lambda: __import__("ehagp"))  # import on the workers before timing
-            t0 = time.perf_counter()
-            r = ehagp.sweep(spec, client=client, out=f"{d}/dask")
-            dask = time.perf_counter() - t0
-    runs = r.ran
-    print(f"sweep of {runs} runs (throughput.toml): ehagp sweep --jobs 2 {cli:.2f} s ({runs / cli:.1f} runs/s); "
-          f"Dask 2 workers {dask:.2f} s ({runs / dask:.1f} runs/s): overhead {1e3 * (dask - cli) / runs:.1f} ms per run")
+            for k in range(rounds):  # alternately, so both see the same load
+                t0 = time.perf_counter()
+                subprocess.run([str(BIN / "ehagp"), "sweep", str(spec), "--jobs", "2", "--quiet", "--out",
+                                f"{d}/cli{k}"], check=True, capture_output=True)
+                cli = time.perf_counter() - t0
+                t0 = time.perf_counter()
+                r = ehagp.sweep(spec, client=client, out=f"{d}/dask{k}")
+                dask = time.perf_counter() - t0
+                n = r.ran
+                print(f"round {k + 1}: sweep of {n} runs ({spec.name}): ehagp sweep --jobs 2 {cli:.2f} s "
+                      f"({n / cli:.1f} runs/s); Dask 2 workers {dask:.2f} s ({n / dask:.1f} runs/s, "
+                      f"{cli / dask:.2f}x the CLI): overhead {1e3 * (dask - cli) / n:.2f} ms per run", flush=True)
 
 
 def main():
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("--skip-dask", action="store_true")
+    p.add_argument("--only-dask", action="store_true")
+    p.add_argument("--dask-runs", type=int, default=0, help="runs of the Dask sweep (default: throughput.toml's 64)")
+    p.add_argument("--dask-duration", type=float, default=10.0, help="seconds of each with --dask-runs")
+    p.add_argument("--rounds", type=int, default=1, help="rounds of the Dask comparison")
     a = p.parse_args()
     print(f"load average before: {os.getloadavg()[0]:.2f} (1 min) on {os.cpu_count()} cores")
-    bench_run()
-    bench_step()
-    bench_gp()
+    if not a.only_dask:
+        bench_run()
+        bench_step()
+        bench_gp()
     if not a.skip_dask:
-        bench_dask()
+        bench_dask(a.dask_runs, a.dask_duration, a.rounds)
     print(f"load average after: {os.getloadavg()[0]:.2f}")
 
 

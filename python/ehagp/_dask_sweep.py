@@ -1,18 +1,29 @@
-"""ehagp.sweep(spec, client=...) on a Dask cluster: one task per run of the plan.
+"""ehagp.sweep(spec, client=...) on a Dask cluster: the runs of the plan in batches, one task per batch.
 
 Every worker rebuilds the same plan from the spec's text (cached per process),
-so run k has the same scenario and seed as in `ehagp sweep`; the driver appends
-each finished row to OUT/runs.csv at once (an interruption keeps them, a rerun
-skips them) and at the end writes runs.csv sorted and summary.json, through the
-same C++ code as the CLI.
+so run k has the same scenario and seed as in `ehagp sweep`. A task runs a
+contiguous batch of the pending runs and returns their rows and its run time.
+The first batches hold one run each; from the measured time per run the next
+ones hold about TASK_SECONDS of work (a run of 10 ms goes in batches of ~30, a
+run of a minute alone), never so many that a worker would idle at the end
+(at most a quarter of a worker's share of what is left). At most two batches
+per worker thread are in flight, so a long plan does not sit in the scheduler.
+The driver appends the rows to OUT/runs.csv in the plan's order as the batches
+arrive (an interruption records every row that arrived, in or out of order,
+and a rerun skips them), and at the end writes runs.csv sorted and
+summary.json, through the same C++ code as the CLI.
 """
 
 from __future__ import annotations
 
 import functools
+import math
 import time
 
 from . import _ehagp
+
+TASK_SECONDS = 0.3  # the work of one task once the time per run is known: Dask's ~1-5 ms per task becomes ~1 %
+IN_FLIGHT_PER_THREAD = 2  # batches submitted ahead per worker thread: one running, one queued
 
 
 @functools.lru_cache(maxsize=8)
@@ -21,28 +32,91 @@ def _plan(key):
     return _ehagp.SweepPlan(text, source, base_dir, list(sets), shard)
 
 
-def _run_task(key, position: int, keep_logs_dir: str) -> list[str]:
-    """On a worker: the runs.csv row of run `position` of the plan."""
-    return _plan(key).run(position, keep_logs_dir)
+def _run_batch(key, positions: list[int], keep_logs_dir: str) -> tuple[list[str], float]:
+    """On a worker: the runs.csv rows of those runs of the plan (an interrupted run gives none), and the seconds
+    they took."""
+    plan = _plan(key)
+    start = time.perf_counter()
+    rows = [plan.run(k, keep_logs_dir) for k in positions]
+    return [r for r in rows if r], time.perf_counter() - start
+
+
+class _Batcher:
+    """Cuts the pending positions into contiguous batches sized by the measured seconds per run."""
+
+    def __init__(self, pending: list[int], threads: int):
+        self.pending = pending
+        self.next = 0
+        self.threads = max(1, threads)
+        self.runs_timed = 0
+        self.seconds = 0.0
+
+    def measured(self, runs: int, seconds: float) -> None:
+        self.runs_timed += runs
+        self.seconds += seconds
+
+    def take(self) -> list[int]:
+        left = len(self.pending) - self.next
+        if left <= 0:
+            return []
+        if self.runs_timed == 0:
+            size = 1
+        else:
+            per_run = max(self.seconds / self.runs_timed, 1e-6)
+            size = max(1, min(math.floor(TASK_SECONDS / per_run), math.ceil(left / (4 * self.threads))))
+        batch = self.pending[self.next:self.next + size]
+        self.next += len(batch)
+        return batch
 
 
 def run_on_dask(key, plan, out_dir: str, client, keep_logs: bool, progress) -> dict:
     from distributed import as_completed
 
     journal = _ehagp.SweepJournal(plan, out_dir)
-    pending = journal.pending
+    pending = list(journal.pending)
     logs_dir = out_dir if keep_logs else ""
+    threads = sum(client.nthreads().values()) or 1
+    batcher = _Batcher(pending, threads)
     start = time.monotonic()
-    futures = [client.submit(_run_task, key, k, logs_dir, pure=False) for k in pending]
+    order = {}  # future -> its batch's number, in the plan's order
+    arrived = {}  # batch number -> rows, until every earlier batch has arrived
+    written = 0  # batches recorded so far (all of 0 .. written - 1)
+    done_runs = 0
+    submitted = 0
+
+    def submit():
+        nonlocal submitted
+        batch = batcher.take()
+        if not batch:
+            return None
+        future = client.submit(_run_batch, key, batch, logs_dir, pure=False)
+        order[future] = (submitted, len(batch))
+        submitted += 1
+        return future
+
+    first = [f for f in (submit() for _ in range(IN_FLIGHT_PER_THREAD * threads)) if f is not None]
+    stream = as_completed(first)
     try:
-        for done, future in enumerate(as_completed(futures), start=1):
-            row = future.result()
-            if row:
-                journal.record(row)
+        for future in stream:
+            number, size = order.pop(future)
+            rows, seconds = future.result()
+            batcher.measured(size, seconds)
+            arrived[number] = rows
+            while written in arrived:
+                for row in arrived.pop(written):
+                    journal.record(row)
+                written += 1
+            done_runs += size
             if progress is not None:
-                progress(done, len(pending), time.monotonic() - start)
+                progress(done_runs, len(pending), time.monotonic() - start)
+            following = submit()
+            if following is not None:
+                stream.add(following)
     except BaseException:
-        client.cancel(futures)  # rows recorded so far stay in runs.csv; a rerun resumes
+        client.cancel(list(order))
+        for number in sorted(arrived):  # rows that came back out of order are kept too; a rerun resumes
+            for row in arrived[number]:
+                journal.record(row)
         raise
     report = journal.finish()
     report["ran"] = len(report["rows"]) - journal.resumed

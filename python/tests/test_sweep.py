@@ -113,3 +113,41 @@ def test_bad_spec_is_the_cli_message(tmp_path, cli):
         ehagp.sweep(bad, out=tmp_path / "o2")
     assert str(e.value) in p.stderr
     shutil.rmtree(tmp_path / "o2", ignore_errors=True)
+
+
+def test_dask_batches_the_runs_and_streams_rows_in_the_plans_order(tmp_path, spec_and_cli_out):
+    """Issue 25 item 2: after the first single runs, tasks hold several runs (sized by the measured time per run),
+    and runs.csv grows in the plan's order while the sweep runs (each progress call sees a prefix of it)."""
+    distributed = pytest.importorskip("distributed")
+    from ehagp import _dask_sweep
+
+    spec, cli_out = spec_and_cli_out
+    out = tmp_path / "batched"
+    seen = []
+
+    def progress(done, total, elapsed):
+        with open(out / "runs.csv", newline="") as f:
+            indices = [int(r[0]) for r in list(csv.reader(f))[1:]]
+        seen.append((done, indices))
+
+    with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True, host="127.0.0.1",
+                                  dashboard_address=None) as cluster, distributed.Client(cluster) as client:
+        r = ehagp.sweep(spec, client=client, out=out, progress=progress)
+    assert r.ran == RUNS
+    assert_same_as_cli(out, cli_out)
+    steps = [b[0] - a[0] for a, b in zip([(0, [])] + seen, seen)]
+    assert sum(steps) == RUNS and max(steps) > 1, steps  # some task ran more than one run
+    assert len(seen) < RUNS
+    for _, indices in seen:
+        assert indices == list(range(len(indices))), indices  # a prefix of the plan, in order
+
+    # The batch sizes: one run until a time is measured, then TASK_SECONDS of work, at most a quarter of a
+    # thread's share of what is left, at least one run.
+    b = _dask_sweep._Batcher(list(range(1000)), threads=2)
+    assert b.take() == [0]
+    b.measured(1, 0.001)
+    assert len(b.take()) == min(round(_dask_sweep.TASK_SECONDS / 0.001), -(-998 // 8))
+    b = _dask_sweep._Batcher(list(range(1000)), threads=2)
+    b.take()
+    b.measured(1, 60.0)
+    assert b.take() == [1]
