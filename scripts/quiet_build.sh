@@ -14,7 +14,7 @@ targets=()
 for t in "$@"; do targets+=(--target "$t"); done
 start=$(date +%s)
 rc=0
-cmake --build --preset "$preset" "${targets[@]}" -- --no-print-directory 2>&1 | tee "$log" |
+cmake --build --preset "$preset" "${targets[@]}" 2>&1 | tee "$log" |
   awk -v tag="build" '
     match($0, /^\[ *[0-9]+%\]/) {
       p = substr($0, RSTART + 1, RLENGTH - 3) + 0

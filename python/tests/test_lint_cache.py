@@ -1,0 +1,64 @@
+"""scripts/clang_tidy_cached.py, the clang-tidy driver of scripts/lint.sh (issue 25): a unit with a diagnostic fails
+and is never cached; once clean it is skipped while its sources are unchanged; a change to a project header it
+includes (or to .clang-tidy) analyses it again. A real clang-tidy on a real one-file project in a temporary folder."""
+import json
+import pathlib
+import shutil
+import subprocess
+import sys
+
+import pytest
+
+ROOT = pathlib.Path(__file__).resolve().parents[2]
+TIDY = shutil.which("clang-tidy-14") or shutil.which("clang-tidy")
+pytestmark = pytest.mark.skipif(TIDY is None, reason="no clang-tidy")
+
+COPIED = "std::size_t probe(std::string s) { return s.size() + kExtra; }\n"  # performance-unnecessary-value-param
+CLEAN = "std::size_t probe(const std::string& s) { return s.size() + kExtra; }\n"
+
+
+def project(tmp_path, body):
+    (tmp_path / "src").mkdir(exist_ok=True)
+    (tmp_path / "include").mkdir(exist_ok=True)
+    shutil.copy(ROOT / ".clang-tidy", tmp_path / ".clang-tidy")
+    header = tmp_path / "include" / "extra.hpp"
+    if not header.exists():
+        header.write_text("#pragma once\n#include <cstddef>\ninline constexpr std::size_t kExtra = 1;\n")
+    (tmp_path / "src" / "probe.cpp").write_text('#include <string>\n#include "extra.hpp"\n' + body)
+    unit = tmp_path / "src" / "probe.cpp"
+    db = tmp_path / "db"
+    db.mkdir(exist_ok=True)
+    (db / "compile_commands.json").write_text(json.dumps([{
+        "directory": str(tmp_path), "file": str(unit),
+        "command": f"/usr/bin/c++ -std=c++20 -I{tmp_path / 'include'} -c {unit}"}]))
+
+
+def lint(tmp_path):
+    r = subprocess.run([sys.executable, str(ROOT / "scripts" / "clang_tidy_cached.py"), "--tidy", TIDY,
+                        "-p", "db", "--files", "/src/", "--cache", "cache", "--log", "tidy.log", "--jobs", "2"],
+                       cwd=tmp_path, capture_output=True, text=True, timeout=600)
+    return r.returncode, r.stderr
+
+
+def test_failures_are_not_cached_and_clean_units_are_skipped_until_a_source_changes(tmp_path):
+    project(tmp_path, COPIED)
+    code, err = lint(tmp_path)
+    assert code == 1 and "performance-unnecessary-value-param" in err and "probe.cpp:3:" in err, err
+    code, err = lint(tmp_path)
+    assert code == 1 and "1 with diagnostics" in err, err  # reported again: a failure is never cached
+
+    project(tmp_path, CLEAN)
+    code, err = lint(tmp_path)
+    assert code == 0 and "1 analysed clean" in err, err
+    code, err = lint(tmp_path)
+    assert code == 0 and "1 unchanged since a clean run" in err, err
+
+    (tmp_path / "include" / "extra.hpp").write_text(
+        "#pragma once\n#include <cstddef>\ninline constexpr std::size_t kExtra = 2;\n")
+    code, err = lint(tmp_path)
+    assert code == 0 and "1 analysed clean" in err, err  # a header it includes changed: analysed again
+
+    with open(tmp_path / ".clang-tidy", "a") as f:
+        f.write("# changed\n")
+    code, err = lint(tmp_path)
+    assert code == 0 and "1 analysed clean" in err, err
