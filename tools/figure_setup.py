@@ -129,6 +129,42 @@ def save(fig, *paths, dpi=DPI):
             raise
 
 
+def in_parallel(first, second):
+    """first() here and second() in a forked copy of this process (its imports and data already loaded: no second
+    start of matplotlib), at the same time; the larger of their exit statuses. An interruption here (SIGINT, SIGTERM,
+    SIGHUP) is passed on to the copy, which unwinds its save the same way, and is waited for."""
+    pid = os.fork()
+    if pid == 0:
+        try:
+            status = second()
+        except KeyboardInterrupt:
+            status = INTERRUPTED
+        except OutputError as e:
+            print(f"{os.path.basename(sys.argv[0]).removesuffix('.py')}: {e}", file=sys.stderr)
+            status = BAD_OUTPUT
+        except BaseException:  # noqa: B036  (the copy must never return into the caller's code)
+            import traceback
+            traceback.print_exc()
+            status = 1
+        sys.stderr.flush()
+        os._exit(status)
+    try:
+        status = first()
+        _, child = os.waitpid(pid, 0)
+    except BaseException:
+        os.kill(pid, signal.SIGTERM)
+        while True:
+            try:
+                os.waitpid(pid, 0)
+                break
+            except KeyboardInterrupt:  # a second signal: keep waiting, the copy is ending
+                continue
+            except ChildProcessError:
+                break
+        raise
+    return max(status, os.waitstatus_to_exitcode(child))
+
+
 def run(main, *args):
     """sys.exit(main(*args)), with an interruption (SIGINT, SIGTERM, SIGHUP) as exit status 130 and an OutputError as
     its message and status 2."""

@@ -4,7 +4,8 @@
 Usage: /usr/bin/python3 tools/plot_figures.py DIR... [--out OUTDIR] [--zoom T0] [--pdf]
 
 Each DIR holds <controller>/log.csv and <controller>/metrics.json for any of smc, smc-gp and smc-oracle. Writes into
-OUTDIR (default DIR; --out only with one DIR), each as .png (and .pdf with --pdf):
+OUTDIR (default DIR; --out only with one DIR), each as .png (and .pdf with --pdf, drawn by a forked second process
+in parallel):
   fig2a_tracking     true position x of each controller, and the reference xd on top (dashed), vs t
   fig2b_control      control voltage u of each controller vs t
   fig3a_error        tracking error e vs t, one panel per controller
@@ -78,11 +79,9 @@ def legend_above(ax, ncol=2):
               handlelength=1.8, columnspacing=1.0)
 
 
-def save_all(fig, out, stem, pdf):
-    save(fig, *([out / f"{stem}.png"] + ([out / f"{stem}.pdf"] if pdf else [])))
 
 
-def fig2a_tracking(runs, out, pdf):
+def fig2a_tracking(runs, out, suffix):
     fig = figure(WIDTH, 2.5, left=0.5, right=0.1, bottom=0.36, top=0.58)
     ax = fig.subplots()
     ref = max(runs, key=lambda r: len(r["log"]["t"]))["log"]  # the longest log carries the whole reference
@@ -94,10 +93,10 @@ def fig2a_tracking(runs, out, pdf):
     time_axis(ax, runs)
     ax.set_ylabel("x (mm)")
     legend_above(ax)
-    save_all(fig, out, "fig2a_tracking", pdf)
+    save(fig, out / f"fig2a_tracking{suffix}")
 
 
-def fig2b_control(runs, out, pdf):
+def fig2b_control(runs, out, suffix):
     fig = figure(WIDTH, 2.5, left=0.55, right=0.1, bottom=0.36, top=0.58)
     ax = fig.subplots()
     for r in runs:
@@ -107,10 +106,10 @@ def fig2b_control(runs, out, pdf):
     time_axis(ax, runs)
     ax.set_ylabel("u (V)")
     legend_above(ax)
-    save_all(fig, out, "fig2b_control", pdf)
+    save(fig, out / f"fig2b_control{suffix}")
 
 
-def fig3a_error(runs, out, pdf):
+def fig3a_error(runs, out, suffix):
     """One panel per controller sharing t, each with its own y-scale: the errors differ by orders of magnitude.
     A diverged run's panel is scaled on its readable rows, with an inset of |e| over its whole duration."""
     height = 0.5 + 1.35 * len(runs)
@@ -127,7 +126,7 @@ def fig3a_error(runs, out, pdf):
         ax.set_ylabel("e (mm)")
         ax.legend(loc="best")
     time_axis(axes[-1, 0], runs)
-    save_all(fig, out, "fig3a_error", pdf)
+    save(fig, out / f"fig3a_error{suffix}")
 
 
 def band_visible(ax, two_sigma):
@@ -136,7 +135,7 @@ def band_visible(ax, two_sigma):
     return two_sigma.size > 0 and 2.0 * np.median(two_sigma) >= VISIBLE * (hi - lo)
 
 
-def fig3b_disturbance(run, out, zoom_t0, pdf):
+def fig3b_disturbance(run, out, zoom_t0, suffix):
     """True d and d_hat over the run (top) and over a ZOOM_S window (middle, its interval shaded on top), with the
     2 sigma band where it can be seen; the estimation error d_hat - d against the band (bottom), where a band much
     narrower than d shows at all."""
@@ -183,27 +182,37 @@ def fig3b_disturbance(run, out, zoom_t0, pdf):
                     transform=bottom.transAxes, va="top", fontsize=7,
                     bbox=dict(facecolor="white", edgecolor="none", alpha=0.8, pad=1.0))
     bottom.set_xlabel("t (s)")
-    save_all(fig, out, "fig3b_disturbance", pdf)
+    save(fig, out / f"fig3b_disturbance{suffix}")
 
 
-def draw(folder, out, zoom, pdf):
-    """The figures of one compare folder into out; 2 when it holds no run."""
+def draw(folder, out, zoom, suffix, say):
+    """The figures of one compare folder into out as .png or .pdf (suffix); 2 when it holds no run. say(message)
+    reports what is missing."""
     runs = load(folder)
     if not runs:
-        print(f"plot_figures: no {{{','.join(LABELS)}}}/log.csv in {folder}", file=sys.stderr)
+        say(f"no {{{','.join(LABELS)}}}/log.csv in {folder}")
         return 2
     out.mkdir(parents=True, exist_ok=True)
-    fig2a_tracking(runs, out, pdf)
-    fig2b_control(runs, out, pdf)
-    fig3a_error(runs, out, pdf)
-    written = ["fig2a_tracking", "fig2b_control", "fig3a_error"]
+    fig2a_tracking(runs, out, suffix)
+    fig2b_control(runs, out, suffix)
+    fig3a_error(runs, out, suffix)
     gp = [r for r in runs if r["name"] == "smc-gp"]
     if gp:
-        fig3b_disturbance(gp[0], out, zoom, pdf)
-        written.append("fig3b_disturbance")
+        fig3b_disturbance(gp[0], out, zoom, suffix)
     else:
-        print(f"plot_figures: no smc-gp/log.csv in {folder}; fig3b_disturbance not drawn", file=sys.stderr)
+        say(f"no smc-gp/log.csv in {folder}; fig3b_disturbance not drawn")
     return 0
+
+
+def draw_all(a, suffix, say):
+    status = 0
+    for folder in a.dirs:
+        try:
+            status = max(status, draw(folder, a.out or folder, a.zoom, suffix, say))
+        except RunError as e:
+            say(str(e))
+            status = 2
+    return status
 
 
 def main():
@@ -212,18 +221,19 @@ def main():
     p.add_argument("--out", type=pathlib.Path, help="folder for the figures (default: DIR; only with one DIR)")
     p.add_argument("--zoom", type=float, default=10.0, metavar="T0",
                    help=f"start of fig3b's {ZOOM_S:g} s window, s (default: 10)")
-    p.add_argument("--pdf", action="store_true", help="also write each figure as .pdf")
+    p.add_argument("--pdf", action="store_true", help="also write each figure as .pdf (drawn in a second process)")
     a = p.parse_args()
     if a.out and len(a.dirs) > 1:
         p.error("--out takes one DIR: each DIR's figures go into it")
-    status = 0
-    for folder in a.dirs:
-        try:
-            status = max(status, draw(folder, a.out or folder, a.zoom, a.pdf))
-        except RunError as e:
-            print(f"plot_figures: {e}", file=sys.stderr)
-            status = 2
-    return status
+
+    def say(message):
+        print(f"plot_figures: {message}", file=sys.stderr)
+
+    if not a.pdf:
+        return draw_all(a, ".png", say)
+    # The PDFs in a forked copy of this process (matplotlib already imported), in parallel with the PNGs; it
+    # reports nothing of its own: the PNGs' process says what is missing.
+    return figure_setup.in_parallel(lambda: draw_all(a, ".png", say), lambda: draw_all(a, ".pdf", lambda m: None))
 
 
 if __name__ == "__main__":

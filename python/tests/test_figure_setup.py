@@ -9,6 +9,7 @@ import stat
 import subprocess
 import sys
 import threading
+import time
 
 import pytest
 
@@ -134,3 +135,59 @@ def test_the_scripts_import_no_pyplot():
 
 if __name__ == "__main__":
     sys.exit(pytest.main([__file__, "-q"]))
+
+
+PARALLEL = f"""
+import os, signal, sys, time
+sys.path.insert(0, {str(TOOLS)!r})
+import figure_setup
+from figure_setup import figure, save
+from matplotlib.artist import Artist
+
+class Slow(Artist):
+    def draw(self, renderer):
+        time.sleep(30)
+
+def one(path, slow=False, status=0):
+    fig = figure(3.0, 2.0, left=0.5, right=0.1, bottom=0.4, top=0.1)
+    ax = fig.subplots()
+    ax.plot([0, 1, 2], [0, 1, 4])
+    if slow:
+        ax.add_artist(Slow())
+    save(fig, path)
+    return status
+
+def interrupt_me():
+    time.sleep(2)  # the copy is inside its save by now
+    os.kill(os.getpid(), signal.SIGTERM)
+    time.sleep(30)
+
+mode, a, b = sys.argv[1:4]
+if mode == "both":
+    figure_setup.run(figure_setup.in_parallel, lambda: one(a), lambda: one(b, status=2))
+else:
+    figure_setup.run(figure_setup.in_parallel, interrupt_me, lambda: one(b, slow=True))
+"""
+
+
+def parallel(tmp_path, mode):
+    script = tmp_path / "parallel.py"
+    script.write_text(PARALLEL)
+    return subprocess.run([sys.executable, str(script), mode, str(tmp_path / "a.png"), str(tmp_path / "b.pdf")],
+                          capture_output=True, text=True, timeout=60)
+
+
+def test_in_parallel_draws_both_and_returns_the_larger_status(tmp_path):
+    r = parallel(tmp_path, "both")
+    assert r.returncode == 2, r.stderr
+    assert (tmp_path / "a.png").read_bytes()[:4] == b"\x89PNG"
+    assert (tmp_path / "b.pdf").read_bytes()[:4] == b"%PDF"
+
+
+def test_a_signal_to_the_parent_ends_the_copy_and_leaves_no_partial(tmp_path):
+    start = time.monotonic()
+    r = parallel(tmp_path, "interrupt")
+    assert r.returncode == 130, r.stderr
+    assert time.monotonic() - start < 25  # the copy did not sleep out its 30 s
+    assert not (tmp_path / "b.pdf").exists()
+    assert not list(tmp_path.glob("*.partial")), list(tmp_path.iterdir())
