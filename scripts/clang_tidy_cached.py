@@ -4,8 +4,9 @@ with a per-file cache of clean results (scripts/lint.sh runs it).
 
 Each translation unit whose path matches --files is analysed once per key:
 the SHA-256 of the clang-tidy version, the .clang-tidy file, the compile
-command, the versions of the Debian packages whose headers it reads
-(--packages), and the contents of the unit and of every project header it
+command and its compiler's version (the standard library's headers), the
+versions of the Debian packages whose headers it reads (--packages: those of
+scripts/install_deps.sh), and the contents of the unit and of every project header it
 includes, transitively (a textual scan of #include lines resolved against the
 unit's own directory and the command's -I directories inside the repository;
 a conditional include counts as included, which can only cause a re-run).
@@ -137,6 +138,14 @@ def main():
                  '\0'.join(opts.extra_arg).encode()):
         common.update(hashlib.sha256(part).digest())
 
+    compilers = {}  # compiler -> the digest of its --version
+
+    def compiler_version(compiler):
+        if compiler not in compilers:
+            out = subprocess.run([compiler, '--version'], capture_output=True, check=False).stdout
+            compilers[compiler] = hashlib.sha256(out).digest()
+        return compilers[compiler]
+
     sources = SourceSet(root)
     os.makedirs(opts.cache, exist_ok=True)
     times_path = os.path.join(opts.cache, 'durations.json')
@@ -153,6 +162,7 @@ def main():
         files = sources.closure(path, project_include_dirs(args, root))
         h = common.copy()
         h.update('\0'.join(args).encode() + b'\1' + entry['directory'].encode())
+        h.update(compiler_version(args[0]))
         for p in files:
             h.update(os.path.relpath(p, root).encode() + b'\0')
             h.update(hashlib.sha256(sources.contents[p]).digest())

@@ -42,7 +42,7 @@ if [ -z "$only" ] || [ "$only" = "clang-tidy" ]; then
   if ! /usr/bin/python3 scripts/clang_tidy_cached.py --tidy "$tidy" -p "$db" --jobs "$jobs" \
       --files "^$root/(src|apps)/" --cache "${LINT_CACHE:-build/lint-cache}" \
       --log build/lint-clang-tidy.log \
-      --packages "libeigen3-dev libtomlplusplus-dev libcli11-dev libsundials-dev nlohmann-json3-dev libfmt-dev libceres-dev libnlopt-cxx-dev libstdc++-12-dev" \
+      --packages "$(sed -n '/^packages=(/,/^)/p' scripts/install_deps.sh | tr -d '()' | sed 's/^packages=//')" \
       --extra-arg=-Wno-unknown-warning-option --extra-arg=-Wno-unused-command-line-argument; then
     status=1
     echo "lint: clang-tidy FAILED (full log: build/lint-clang-tidy.log)" >&2
