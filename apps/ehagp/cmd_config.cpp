@@ -4,6 +4,7 @@
 
 #include "command.hpp"
 #include "ehagp/io/config_file.hpp"
+#include "ehagp/scenario/simulation_check.hpp"
 #include "scenario_options.hpp"
 
 namespace ehagp::cli {
@@ -15,7 +16,8 @@ struct ConfigOptions {
 };
 
 int config(const ConfigOptions& o) {
-  const Scenario s = o.scenario.resolve();  // validates: an invalid override is reported, not dumped
+  const Scenario s = o.scenario.resolve();
+  validate_for_simulation(s);  // what run refuses, config refuses: an invalid override is reported, not dumped
   if (o.dump) {
     std::cout << dump_scenario_toml(s);
   } else {

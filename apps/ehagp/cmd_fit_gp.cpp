@@ -22,6 +22,7 @@
 #include "ehagp/io/atomic_file.hpp"
 #include "ehagp/io/config_file.hpp"
 #include "ehagp/io/errors.hpp"
+#include "ehagp/io/file_roles.hpp"
 #include "ehagp/io/log_table.hpp"
 #include "ehagp/io/logged_training_set.hpp"
 #include "ehagp/common/text.hpp"
@@ -252,7 +253,10 @@ int fit_gp(const FitGpOptions& given) {
     throw ConfigError("--prior-mean held-input needs the run's b_hat (finite, non-zero): --b-hat, or a config.toml beside the log");
   }
 
-  if (!o.out.empty()) refuse_output_over_input(o.out, o.log, "--out");
+  refuse_outputs_over_inputs({{o.out, "--out"}},
+                             {{o.log, "the log"},
+                              {(fs::path(o.log).parent_path() / "config.toml").string(), "the run's config.toml"},
+                              {o.scenario, "--scenario"}});
   const LogTable table = LogTable::read_file(o.log, log_columns_for_pairs(features));
   const LoggedGpPairs pairs = logged_gp_pairs(table, features, o.log);
   if (pairs.labels.size() < 2) throw InputError(o.log + ": only one complete pair: nothing to fit");

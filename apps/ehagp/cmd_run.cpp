@@ -6,6 +6,8 @@
 #include "ehagp/common/field_error.hpp"
 #include "ehagp/common/text.hpp"
 #include "ehagp/io/errors.hpp"
+#include "ehagp/io/file_roles.hpp"
+#include "ehagp/scenario/simulation_check.hpp"
 #include "experiment.hpp"
 #include "interrupt.hpp"
 #include "output_size.hpp"
@@ -61,7 +63,8 @@ int run(const RunOptions& o) {
       throw ConfigError(e.what());
     }
   }
-  s.validate();
+  validate_for_simulation(s);
+  refuse_outputs_over_inputs(run_folder_files(o.out), o.scenario.inputs(s));
   check_output_size(static_cast<double>(s.simulation.tick_count()), kLogRowBytes, o.force, o.out + "/log.csv");
   const auto& stop = install_interrupt_handler();
   const std::vector<Metrics> runs{run_to_dir(s, o.out, stop, o.scenario.sets)};
@@ -73,7 +76,8 @@ int run(const RunOptions& o) {
 
 int compare(const CompareOptions& o) {
   const Scenario s = o.scenario.resolve();
-  s.validate();
+  validate_for_simulation(s);
+  refuse_outputs_over_inputs(compare_folder_files(o.out), o.scenario.inputs(s));
   const std::size_t runs = o.controllers.empty() ? controller_names().size() : o.controllers.size();
   check_output_size(static_cast<double>(runs * s.simulation.tick_count()), kLogRowBytes, o.force,
                     o.out + "/<controller>/log.csv");

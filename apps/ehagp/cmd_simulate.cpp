@@ -8,6 +8,7 @@
 #include "command.hpp"
 #include "ehagp/common/text.hpp"
 #include "ehagp/io/atomic_file.hpp"
+#include "ehagp/io/file_roles.hpp"
 #include "ehagp/io/errors.hpp"
 #include "ehagp/io/voltage_csv.hpp"
 #include "ehagp/plant/eha_plant.hpp"
@@ -49,7 +50,9 @@ int simulate(const SimulateOptions& o) {
   s.simulation.validate();
   const EhaPlant plant(s.plant);
   if (o.out.empty()) throw InputError("--out is empty: give the CSV file to write");
-  refuse_output_over_input(o.out, o.input, "--out");
+  std::vector<RolePath> inputs = o.scenario.inputs(s);
+  inputs.push_back({o.input, "--input"});
+  refuse_outputs_over_inputs({{o.out, "--out"}}, inputs);
   const double span = checked_time_span(o.input);
   check_output_size(span * s.simulation.sim_rate_hz + 1.0, kSimulateRowBytes, o.force,
                     "--out " + o.out + " (" + o.input + " at simulation.sim_rate_hz)");

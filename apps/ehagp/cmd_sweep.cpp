@@ -12,6 +12,7 @@
 #include "ehagp/common/text.hpp"
 #include "ehagp/io/atomic_file.hpp"
 #include "ehagp/io/errors.hpp"
+#include "ehagp/io/file_roles.hpp"
 #include "ehagp/sweep/merge.hpp"
 #include "ehagp/sweep/sweep_runner.hpp"
 #include "interrupt.hpp"
@@ -55,6 +56,13 @@ class ProgressPrinter {
   bool drawn_ = false;
 };
 
+// What `sweep` and `sweep-merge` write into a sweep folder.
+std::vector<RolePath> sweep_folder_outputs(const std::string& dir) {
+  return {{dir, "the output folder"},
+          {(fs::path(dir) / "runs.csv").string(), "the output runs.csv"},
+          {(fs::path(dir) / "summary.json").string(), "the output summary.json"}};
+}
+
 int sweep(const SweepCliOptions& o) {
   const SweepSpec spec = load_sweep_spec(o.spec, o.sets);
   SweepOptions options;
@@ -62,6 +70,7 @@ int sweep(const SweepCliOptions& o) {
   options.jobs = o.jobs;
   options.keep_logs = o.keep_logs;
   if (!o.shard.empty()) options.shard = parse_shard(o.shard);
+  refuse_outputs_over_inputs(sweep_folder_outputs(options.out_dir), {{o.spec, "the sweep spec"}});
   if (o.keep_logs) {
     check_output_size(static_cast<double>(spec.run_count()) / static_cast<double>(options.shard.count) *
                           static_cast<double>(spec.base.simulation.tick_count()),
@@ -97,10 +106,16 @@ int sweep(const SweepCliOptions& o) {
 }
 
 int merge(const MergeOptions& o) {
-  std::vector<std::string> paths;
-  for (const std::string& in : o.inputs) paths.push_back(fs::is_directory(in) ? (fs::path(in) / "runs.csv").string() : in);
-  const MergedRuns merged = merge_runs(paths);
   if (o.out.empty()) throw InputError("sweep-merge: OUT is empty: give the folder to write");
+  std::vector<std::string> paths;
+  std::vector<RolePath> inputs;
+  for (const std::string& in : o.inputs) {
+    paths.push_back(fs::is_directory(in) ? (fs::path(in) / "runs.csv").string() : in);
+    inputs.push_back({in, "a shard"});
+    inputs.push_back({paths.back(), "a shard's runs.csv"});
+  }
+  refuse_outputs_over_inputs(sweep_folder_outputs(o.out), inputs);
+  const MergedRuns merged = merge_runs(paths);
   fs::create_directories(o.out);
   write_file_atomically((fs::path(o.out) / "runs.csv").string(), runs_csv_text(merged.table));
   const SweepSummary summary = summarize(merged.table);

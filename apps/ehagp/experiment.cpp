@@ -14,13 +14,34 @@
 #include "ehagp/common/name_table.hpp"
 #include "ehagp/common/markdown_cell.hpp"
 #include "ehagp/scenario/run_scenario.hpp"
+#include "ehagp/scenario/simulation_check.hpp"
 
 namespace ehagp::cli {
 namespace fs = std::filesystem;
 
+std::vector<RolePath> run_folder_files(const std::string& dir) {
+  std::vector<RolePath> out;
+  for (const char* file : {"config.toml", "log.schema.json", "log.csv", "metrics.json"}) {
+    out.push_back({(fs::path(dir) / file).string(), "the run's"});
+  }
+  return out;
+}
+
+std::vector<RolePath> compare_folder_files(const std::string& dir) {
+  std::vector<RolePath> out;
+  for (const std::string& name : controller_names()) {
+    const std::vector<RolePath> run = run_folder_files((fs::path(dir) / name).string());
+    out.insert(out.end(), run.begin(), run.end());
+  }
+  for (const std::string& stem : figure_stems()) {
+    for (const char* ext : {".png", ".pdf"}) out.push_back({(fs::path(dir) / (stem + ext)).string(), "the figure"});
+  }
+  return out;
+}
+
 Metrics run_to_dir(const Scenario& scenario, const std::string& dir, const std::atomic<bool>& stop,
                    const std::vector<std::string>& overrides) {
-  scenario.validate();  // before anything is created on disk
+  validate_for_simulation(scenario);  // before anything is created on disk
   if (dir.empty()) throw InputError("--out is empty: give the folder to write");
   write_run_inputs(dir, scenario);
   remove_stale_partials(dir);
@@ -36,7 +57,7 @@ Metrics run_to_dir(const Scenario& scenario, const std::string& dir, const std::
 CompareResult compare_to_dir(const Scenario& scenario, const std::string& dir, const std::atomic<bool>& stop,
                              bool figures, std::ostream& log, const std::vector<std::string>& overrides,
                              const std::vector<std::string>& controllers) {
-  scenario.validate();
+  validate_for_simulation(scenario);
   for (auto it = controllers.begin(); it != controllers.end(); ++it) {
     try {
       parse_named(controller_table(), "--controllers", *it);

@@ -7,11 +7,18 @@
 #include <string>
 #include <vector>
 
+#include "ehagp/io/file_roles.hpp"
 #include "ehagp/scenario/metrics.hpp"
 #include "ehagp/scenario/scenario.hpp"
 #include "figure_script.hpp"
 
 namespace ehagp::cli {
+
+// The files of a run folder DIR, as run_to_dir writes them (config.toml, log.schema.json, log.csv,
+// metrics.json), and those compare_to_dir writes into DIR (each controller's,
+// the figures), for refuse_outputs_over_inputs.
+std::vector<RolePath> run_folder_files(const std::string& dir);
+std::vector<RolePath> compare_folder_files(const std::string& dir);
 
 // Runs the scenario and writes DIR/config.toml, log.schema.json, log.csv and
 // metrics.json (which lists the --set overrides the scenario was made with).

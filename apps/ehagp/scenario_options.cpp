@@ -30,4 +30,8 @@ Scenario ScenarioOptions::resolve() const {
   return s;
 }
 
+std::vector<RolePath> ScenarioOptions::inputs(const Scenario& resolved) const {
+  return {{config, "--config"}, {resolved.trajectory.file, "trajectory.file"}};
+}
+
 }  // namespace ehagp::cli

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "ehagp/io/file_roles.hpp"
 #include "ehagp/scenario/scenario.hpp"
 
 namespace ehagp::cli {
@@ -18,6 +19,8 @@ struct ScenarioOptions {
   void add_to(CLI::App& cmd, const std::string& default_scenario);
   // Built-in or file scenario with the overrides applied; throws ConfigError.
   Scenario resolve() const;
+  // The files the resolved scenario was read from: --config and trajectory.file.
+  std::vector<RolePath> inputs(const Scenario& resolved) const;
 };
 
 }  // namespace ehagp::cli

@@ -103,12 +103,4 @@ void write_file_atomically(const std::string& path, const std::string& text) {
   f.commit();
 }
 
-void refuse_output_over_input(const std::string& output, const std::string& input, const std::string& what) {
-  std::error_code ec;
-  if (fs::equivalent(output, input, ec) && !ec) {
-    throw InputError(what + " " + output + " is the input file " + input +
-                     " (the same file): writing it would destroy the input; choose another output");
-  }
-}
-
 }  // namespace ehagp

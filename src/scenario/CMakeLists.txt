@@ -1,5 +1,5 @@
 ehagp_add_piece(scenario
-  SOURCES scenario.cpp run_scenario.cpp metrics.cpp rate_design.cpp
+  SOURCES scenario.cpp run_scenario.cpp metrics.cpp rate_design.cpp simulation_check.cpp
   DEPS ehagp_sim)
 # nlohmann-json is header-only and used in .cpp files only: its headers, not a link dependency
 # (the installed package needs no nlohmann-json).

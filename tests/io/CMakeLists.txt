@@ -5,7 +5,7 @@ target_link_libraries(io_config_test PRIVATE ehagp_io)
 ehagp_add_test(io_voltage_csv_test voltage_csv_test.cpp)
 target_link_libraries(io_voltage_csv_test PRIVATE ehagp_io)
 
-ehagp_add_test(io_output_test atomic_file_test.cpp)
+ehagp_add_test(io_output_test atomic_file_test.cpp file_roles_test.cpp)
 target_link_libraries(io_output_test PRIVATE ehagp_io)
 
 # Issue 6: every committed fuzz corpus and regression input, replayed (fuzz/fuzz_entry.hpp).

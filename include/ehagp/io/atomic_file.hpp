@@ -43,8 +43,4 @@ class AtomicFile {
 // Writes text to path atomically.
 void write_file_atomically(const std::string& path, const std::string& text);
 
-// InputError when output names the same file as input (same inode, links
-// followed): a command must not overwrite what it reads. what names the option.
-void refuse_output_over_input(const std::string& output, const std::string& input, const std::string& what);
-
 }  // namespace ehagp
