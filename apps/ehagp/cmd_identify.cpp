@@ -19,7 +19,9 @@
 #include "ehagp/ident/identified_model.hpp"
 #include "ehagp/ident/linear_estimate.hpp"
 #include "ehagp/ident/output_error_fit.hpp"
+#include "ehagp/ident/quality_gate.hpp"
 #include "ehagp/io/atomic_file.hpp"
+#include "ehagp/io/file_roles.hpp"
 #include "ehagp/io/log_table.hpp"
 #include "ehagp/scenario/scenario_fields.hpp"
 #include "figure_script.hpp"
@@ -39,8 +41,19 @@ struct IdentifyOptions {
   double validation_fraction = 0.3;
 };
 
+// The figure and its data: --plot, else OUT without .toml + _fit.png; the data beside it as .csv.
+struct FigurePaths {
+  std::string png;
+  std::string csv;
+};
+
+FigurePaths figure_paths(const IdentifyOptions& o) {
+  const std::string png = o.plot.empty() ? fs::path(o.out).replace_extension("").string() + "_fit.png" : o.plot;
+  return {png, fs::path(png).replace_extension(".csv").string()};
+}
+
 std::string plant_toml(const OutputErrorFit& fit, const LinearCoefficients& a, const IdentifyOptions& o,
-                       double validation_fraction, std::size_t rows) {
+                       double validation_fraction, std::size_t rows, const QualityFigures& gate) {
   std::ostringstream os;
   os << "# ehagp identify " << o.log << " (docs/identify.md)\n";
   os << "[scenario]\nname = \"identified\"\ndescription = " << quote("identified from " + o.log) << "\n\n";
@@ -65,11 +78,18 @@ std::string plant_toml(const OutputErrorFit& fit, const LinearCoefficients& a, c
   os << "residual_std_m = " << toml_float(fit.residual_std_m) << "\n";
   os << "validation_fraction = " << toml_float(validation_fraction) << "\n";
   os << "samples = " << rows << "\n";
+  os << "# the quality gate (docs/identify.md); tune refuses a plant that fails it unless --force\n";
+  for (std::size_t i = 0; i < kQualityCheckCount; ++i) {
+    const QualityCheck& c = kQualityChecks[i];
+    os << c.key << " = " << toml_float(gate[i]) << "  # " << c.what << (c.at_least ? " >= " : " <= ")
+       << shortest_double(c.threshold) << "\n";
+  }
   return os.str();
 }
 
-void draw(const Experiment& e, const OutputErrorFit& fit, const std::string& png) {
-  const std::string csv = fs::path(png).replace_extension(".csv").string();
+void draw(const Experiment& e, const OutputErrorFit& fit, const FigurePaths& paths) {
+  const std::string& png = paths.png;
+  const std::string& csv = paths.csv;
   {
     AtomicFile out(csv);
     out.stream() << "t,u,y,y_sim\n";
@@ -95,6 +115,9 @@ int identify(const IdentifyOptions& o) {
                                 " is not allowed: it must be in [0, 0.8]");
   }
   const KnownParams known = parse_known(o.known);
+  const FigurePaths figure = figure_paths(o);
+  refuse_outputs_over_inputs({{o.out, "--out"}, {figure.csv, "the figure data"}, {figure.png, "the figure"}},
+                             {{o.log, "the log"}});
   const LogTable table = LogTable::read_file(o.log, {"t", "u", o.y_column});
   Experiment e{table.column("t"), table.column("u"), table.column(o.y_column)};
   check_identifiable(e, o.log);
@@ -124,9 +147,21 @@ int identify(const IdentifyOptions& o) {
     std::printf("; validation NRMSE %.4g, VAF %.4f%%", fit.validation.nrmse, fit.validation.vaf_percent);
   }
   std::printf("\n");
-  write_file_atomically(o.out, plant_toml(fit, a, o, o.validation_fraction, e.rows()));
+  const QualityFigures gate = quality_figures(e, fit);
+  const std::vector<std::string> failures = quality_failures(gate);
+  std::printf("quality gate: %s\n", failures.empty() ? "passed" : "FAILED");
+  for (std::size_t i = 0; i < kQualityCheckCount; ++i) {
+    const QualityCheck& c = kQualityChecks[i];
+    std::printf("  %s = %.4g (%s %g)\n", c.key, gate[i], c.at_least ? ">=" : "<=", c.threshold);
+  }
+  write_file_atomically(o.out, plant_toml(fit, a, o, o.validation_fraction, e.rows(), gate));
   std::cerr << "identify: wrote " << o.out << " (load it with --config " << o.out << ")\n";
-  draw(e, fit, o.plot.empty() ? fs::path(o.out).replace_extension("").string() + "_fit.png" : o.plot);
+  for (const std::string& f : failures) std::cerr << "identify: warning: quality gate: " << f << "\n";
+  if (!failures.empty()) {
+    std::cerr << "identify: warning: " << o.out << " fails the quality gate (docs/identify.md): `ehagp tune` "
+              << "refuses it unless --force\n";
+  }
+  draw(e, fit, figure);
   return kExitOk;
 }
 

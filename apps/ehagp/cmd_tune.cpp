@@ -4,8 +4,11 @@
 // search through the sweep engine. Writes scenario.toml (`base` + the changed
 // fields), OUT_report.md and the robustness figure.
 
+#include <charconv>
 #include <chrono>
+#include <cstdint>
 #include <cstdio>
+#include <limits>
 #include <filesystem>
 #include <iostream>
 #include <sstream>
@@ -14,6 +17,9 @@
 #include "ehagp/common/text.hpp"
 #include "ehagp/io/atomic_file.hpp"
 #include "ehagp/io/config_file.hpp"
+#include "ehagp/io/errors.hpp"
+#include "ehagp/io/file_roles.hpp"
+#include "ehagp/scenario/simulation_check.hpp"
 #include "ehagp/scenario/rate_design.hpp"
 #include "ehagp/tune/first_guess.hpp"
 #include "ehagp/tune/plain_gain.hpp"
@@ -41,10 +47,41 @@ struct TuneOptions {
   TuneTarget target;
   std::size_t draws = 24;
   std::size_t candidates = 40;
-  std::uint64_t seed = 1;
+  std::string seed = "1";  // checked and parsed by parse_seed: the sweep spec holds it as a TOML integer
   unsigned jobs = 0;
+  bool force = false;
   std::string command;
 };
+
+// --seed as an integer in [0, 2^63 - 1] (a TOML integer is a signed 64-bit one).
+std::uint64_t parse_seed(const std::string& text) {
+  std::int64_t v = 0;
+  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
+  if (text.empty() || ec != std::errc() || end != text.data() + text.size() || v < 0) {
+    throw std::invalid_argument("--seed = " + text + " is not allowed: it must be an integer in [0, " +
+                                std::to_string(std::numeric_limits<std::int64_t>::max()) + "]");
+  }
+  return static_cast<std::uint64_t>(v);
+}
+
+// Refuses (ConfigError, exit 2) a plant that fails identify's quality gate unless force; warns when it has none.
+void check_gate(const IdentifiedPlant& plant, bool force) {
+  if (!plant.gate) {
+    std::cerr << "tune: warning: " << plant.path << " carries no quality gate (gate_* in [identified]: written by "
+              << "hand or by an older `ehagp identify`); its fit is not checked\n";
+    return;
+  }
+  const std::vector<std::string> failures = quality_failures(*plant.gate);
+  if (failures.empty()) return;
+  std::string list;
+  for (const std::string& f : failures) list += "\n  " + f;
+  if (!force) {
+    throw ConfigError(plant.path + " fails identify's quality gate (docs/identify.md):" + list +
+                      "\na controller tuned on it would be tuned on a wrong plant; identify again, or pass --force "
+                      "to tune it anyway");
+  }
+  std::cerr << "tune: warning: --force: tuning " << plant.path << ", which fails the quality gate:" << list << "\n";
+}
 
 void check(const TuneOptions& o) {
   const auto fail = [](const std::string& what) { throw std::invalid_argument(what); };
@@ -57,6 +94,8 @@ void check(const TuneOptions& o) {
   if (fs::path(o.out).extension() != ".toml") {
     fail("--out " + o.out + " is not allowed: the scenario file must end in .toml (its report and figure go beside it)");
   }
+  parse_seed(o.seed);
+  refuse_outputs_over_inputs(tune_outputs(o.out), {{o.plant, "--plant"}});
 }
 
 std::string first_design_text(const Scenario& s, const IdentifiedPlant& p, const TuneTarget& t) {
@@ -83,6 +122,7 @@ int tune(const TuneOptions& o) {
   const auto start = std::chrono::steady_clock::now();
   const std::atomic<bool>& stop = install_interrupt_handler();
   const IdentifiedPlant plant = read_identified_plant(o.plant);
+  check_gate(plant, o.force);
   Scenario base;
   try {
     base = builtin_scenario(o.base);
@@ -93,12 +133,17 @@ int tune(const TuneOptions& o) {
   Scenario first = first_guess(base, plant, o.target);
   first.description = "ehagp tune of " + o.plant + " at " + shortest_double(o.target.control_rate_hz) +
                       " Hz from " + o.base + " (docs/tune.md)";
+  validate_for_simulation(first);  // a plant or rate every run would fail on is a bad input, not a tuning result
+  if (!(first.simulation.duration_s > 0.0)) {
+    throw ConfigError("simulation.duration_s = " + shortest_double(first.simulation.duration_s) +
+                      " is not allowed for tune: it must be > 0 s (a run of no ticks measures nothing)");
+  }
 
   TuneSearch search;
   search.max_candidates = o.candidates;
   search.set.base_name = o.base;
   search.set.draws = o.draws;
-  search.set.seed = o.seed;
+  search.set.seed = parse_seed(o.seed);
   search.set.jobs = o.jobs;
   search.set.work_dir = fs::path(o.out).replace_extension("").string() + "_runs";
   std::cerr << "tune: " << o.candidates << " candidates at most, " << o.draws << " mismatch draws each, work in "
@@ -109,13 +154,20 @@ int tune(const TuneOptions& o) {
     const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     std::cerr << "tune: candidate " << p.candidate << "/" << p.budget << ", " << fixed(elapsed, 0) << " s, best "
               << significant(p.best_mean_rms_m * 1e6, 4) << " um mean RMS over the draws, " << p.best_bad
-              << " diverged\n";
+              << " diverged or failed\n";
   };
   const TuneResult result = search_knobs(first, search, &stop, progress);
   if (result.interrupted || stop.load()) {
     std::cerr << "tune: interrupted after " << result.trials.size() << " candidates; nothing written (the runs done "
               << "are in " << search.set.work_dir << ": the same command resumes them)\n";
     return kExitInterrupted;
+  }
+  const CandidateCost& best = result.trials[result.best_trial].cost;
+  if (best.runs.empty() || best.bad == best.runs.size()) {
+    std::cerr << "tune: no candidate completed a run (" << result.trials.size() << " candidates; the best: "
+              << best.runs.size() << " run(s), " << bad_runs_text(best) << "; the reasons are in " << best.folder
+              << "/runs.csv): nothing written\n";
+    return best.runs.empty() || best.failed == best.bad ? kExitFailure : kExitDiverged;
   }
   Scenario tuned = apply_knobs(first, result.best);
   MismatchSet nominal = search.set;
@@ -173,7 +225,8 @@ void add_tune_command(CLI::App& app, Action& action) {
       ->capture_default_str();
   cmd->add_option("--candidates", opts->candidates, "evaluations of the search at most, the first guess included")
       ->capture_default_str();
-  cmd->add_option("--seed", opts->seed, "seed of the mismatch draws")->capture_default_str();
+  cmd->add_option("--seed", opts->seed, "seed of the mismatch draws, an integer in [0, 2^63 - 1]")->capture_default_str();
+  cmd->add_flag("--force", opts->force, "tune a plant file that fails identify's quality gate (docs/identify.md)");
   cmd->add_option("--jobs", opts->jobs, "parallel runs (0: one per core)")->capture_default_str();
   cmd->add_option("--out", opts->out, "scenario file to write (.toml); OUT_report.md, OUT_robustness.png beside it")
       ->required();
@@ -186,7 +239,7 @@ void add_tune_command(CLI::App& app, Action& action) {
     line += " --base " + opts->base;
     for (const std::string& s : opts->sets) line += " --set " + s;
     line += " --draws " + std::to_string(opts->draws) + " --candidates " + std::to_string(opts->candidates) +
-            " --seed " + std::to_string(opts->seed) + " --out " + opts->out;
+            " --seed " + opts->seed + " --out " + opts->out;
     opts->command = line;
     action = [opts] { return tune(*opts); };
   });

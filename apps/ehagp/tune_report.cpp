@@ -21,6 +21,22 @@ std::string stem_of(const std::string& out) { return fs::path(out).replace_exten
 
 }  // namespace
 
+std::string bad_runs_text(const CandidateCost& c) {
+  const std::size_t diverged = c.bad - c.failed;
+  std::string text = std::to_string(diverged) + " diverged";
+  if (c.failed > 0) text += ", " + std::to_string(c.failed) + " failed to run";
+  return text;
+}
+
+std::vector<RolePath> tune_outputs(const std::string& out) {
+  const std::string stem = stem_of(out);
+  return {{out, "--out"},
+          {stem + "_report.md", "the report"},
+          {stem + "_robustness.csv", "the figure data"},
+          {stem + "_robustness.png", "the figure"},
+          {stem + "_runs", "the work folder"}};
+}
+
 std::string tune_table(const std::vector<TuneRow>& rows) {
   std::ostringstream os;
   os << "| scenario | nominal RMS e (um) | nominal TV u (V) | nominal diverged | mismatch mean RMS e (um) "
@@ -29,10 +45,12 @@ std::string tune_table(const std::vector<TuneRow>& rows) {
   for (const TuneRow& r : rows) {
     const bool nominal_ok = r.nominal.bad == 0;
     os << "| " << r.label << " | " << (nominal_ok ? um(r.nominal.mean_rms_m) : "—") << " | "
-       << (nominal_ok ? fixed(r.nominal.mean_tv_V, 0) : "—") << " | " << r.nominal.bad << " | "
+       << (nominal_ok ? fixed(r.nominal.mean_tv_V, 0) : "—") << " | " << r.nominal.bad - r.nominal.failed
+       << (r.nominal.failed > 0 ? ", " + std::to_string(r.nominal.failed) + " failed to run" : "") << " | "
        << (r.mismatch.bad < r.mismatch.runs.size() ? um(r.mismatch.mean_rms_m) : "—") << " | "
        << (r.mismatch.bad < r.mismatch.runs.size() ? um(r.mismatch.worst_rms_m) : "—") << " | "
-       << fixed(r.mismatch.mean_tv_V, 0) << " | " << r.mismatch.bad << " of " << r.mismatch.runs.size()
+       << fixed(r.mismatch.mean_tv_V, 0) << " | " << r.mismatch.bad - r.mismatch.failed << " of "
+       << r.mismatch.runs.size() << (r.mismatch.failed > 0 ? ", " + std::to_string(r.mismatch.failed) + " failed to run" : "")
        << " |\n";
   }
   return os.str();
@@ -86,8 +104,8 @@ void write_tune_report(const std::string& out, const TuneSummary& s) {
       if (t.positions[k] != 0) os << " " << knobs[k].name << " x" << fixed(knob_factor(t.positions[k]), 3);
     }
     if (i == 0) os << " the first guess";
-    os << ", " << um(t.cost.mean_rms_m) << " / " << um(t.cost.worst_rms_m) << " um, " << t.cost.bad
-       << " diverged\n";
+    os << ", " << um(t.cost.mean_rms_m) << " / " << um(t.cost.worst_rms_m) << " um, " << bad_runs_text(t.cost)
+       << "\n";
   }
   os << "\nEach candidate's runs are a sweep folder (runs.csv, summary.json) in `" << stem
      << "_runs/`.\n\n![RMS error over the mismatch draws](" << fs::path(png).filename().string() << ")\n\n"

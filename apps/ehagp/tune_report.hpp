@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "ehagp/io/file_roles.hpp"
 #include "ehagp/tune/search.hpp"
 
 namespace ehagp::cli {
@@ -28,7 +29,14 @@ struct TuneSummary {
   TuneResult search;
 };
 
-// The Markdown table of rows (RMS in um, TV in V, divergences).
+// "2 diverged" or "0 diverged, 3 failed to run" (a run that failed is not a divergence).
+std::string bad_runs_text(const CandidateCost& cost);
+
+// Every file tune writes for --out OUT: OUT, OUT_report.md, OUT_robustness.csv
+// and .png, the work folder OUT_runs (for refuse_outputs_over_inputs).
+std::vector<RolePath> tune_outputs(const std::string& out);
+
+// The Markdown table of rows (RMS in um, TV in V, divergences, and runs that failed to run).
 std::string tune_table(const std::vector<TuneRow>& rows);
 
 // Writes OUT_report.md, OUT_robustness.csv and (when it can) OUT_robustness.png,

@@ -45,18 +45,26 @@ void ExcitationParams::validate() const {
   if (lines < 1 || lines > 10000) reject("--lines", lines, "it must be an integer in [1, 10000]");
 }
 
+ExcitationCost excitation_cost(const ExcitationParams& p) {
+  ExcitationCost c;
+  c.samples = std::floor(p.duration_s * p.rate_hz + 1e-9) + 1.0;
+  c.sines = c.samples * (p.kind == ExcitationKind::kMultisine ? static_cast<double>(p.lines) : 1.0);
+  c.memory_bytes = c.samples * static_cast<double>(sizeof(VoltageSample));
+  return c;
+}
+
 std::vector<VoltageSample> excitation(const ExcitationParams& p) {
   p.validate();
-  const auto n = static_cast<std::size_t>(std::floor(p.duration_s * p.rate_hz + 1e-9)) + 1;
-  std::vector<double> t(n), u(n);
-  for (std::size_t k = 0; k < n; ++k) t[k] = static_cast<double>(k) / p.rate_hz;
+  const auto n = static_cast<std::size_t>(excitation_cost(p).samples);
+  std::vector<VoltageSample> out(n);  // u holds the unscaled signal until the last pass
+  for (std::size_t k = 0; k < n; ++k) out[k].t = static_cast<double>(k) / p.rate_hz;
 
   if (p.kind == ExcitationKind::kChirp) {
     // Log sweep: the instantaneous frequency f_min (f_max/f_min)^(t/T) spends equal time per octave.
     const double ratio = std::log(p.f_max_hz / p.f_min_hz);
-    for (std::size_t k = 0; k < n; ++k) {
-      const double phase = kTwoPi * p.f_min_hz * p.duration_s / ratio * (std::exp(ratio * t[k] / p.duration_s) - 1.0);
-      u[k] = std::sin(phase);
+    for (VoltageSample& s : out) {
+      const double phase = kTwoPi * p.f_min_hz * p.duration_s / ratio * (std::exp(ratio * s.t / p.duration_s) - 1.0);
+      s.u = std::sin(phase);
     }
   } else {
     // Log-spaced lines with uniform random phases: an amplitude spread close to Gaussian,
@@ -68,23 +76,22 @@ std::vector<VoltageSample> excitation(const ExcitationParams& p) {
       f[i] = p.f_min_hz * std::pow(p.f_max_hz / p.f_min_hz, s);
       ph[i] = kTwoPi * rng.uniform_from_zero();
     }
-    for (std::size_t k = 0; k < n; ++k) {
+    for (VoltageSample& s : out) {
       double sum = 0.0;
-      for (std::size_t i = 0; i < f.size(); ++i) sum += std::sin(kTwoPi * f[i] * t[k] + ph[i]);
-      u[k] = sum;
+      for (std::size_t i = 0; i < f.size(); ++i) sum += std::sin(kTwoPi * f[i] * s.t + ph[i]);
+      s.u = sum;
     }
   }
   double peak = 0.0;
-  for (const double v : u) peak = std::max(peak, std::abs(v));
+  for (const VoltageSample& s : out) peak = std::max(peak, std::abs(s.u));
   const double scale = peak > 0.0 ? p.amplitude_V / peak : 0.0;
-  std::vector<VoltageSample> out(n);
-  for (std::size_t k = 0; k < n; ++k) {
+  for (VoltageSample& s : out) {
     double fade = 1.0;
     if (p.fade_s > 0.0) {
-      const double edge = std::min(t[k], p.duration_s - t[k]) / p.fade_s;
+      const double edge = std::min(s.t, p.duration_s - s.t) / p.fade_s;
       if (edge < 1.0) fade = 0.5 * (1.0 - std::cos(std::numbers::pi * std::max(edge, 0.0)));
     }
-    out[k] = VoltageSample{t[k], std::clamp(scale * fade * u[k], -p.u_max_V, p.u_max_V)};
+    s.u = std::clamp(scale * fade * s.u, -p.u_max_V, p.u_max_V);
   }
   return out;
 }

@@ -55,6 +55,15 @@ void check_identifiable(const Experiment& e, const std::string& source) {
   if (duration < kMinExperimentDuration_s) {
     reject(source, "too short: ", duration, " s; identification needs at least ", kMinExperimentDuration_s, " s");
   }
+  const auto [ulo, uhi] = std::minmax_element(e.u.begin(), e.u.end());
+  const double u_peak = std::max(std::abs(*ulo), std::abs(*uhi));
+  if (u_peak > kMaxExperimentVoltage_V) {
+    reject(source, "u reaches ", u_peak, " V, which is not allowed: |u| must be at most ", kMaxExperimentVoltage_V,
+           " V (a servo-valve amplifier takes about +-10 V); ",
+           u_peak <= 1000.0 * kMaxExperimentVoltage_V ? "was u logged in mV (divide by 1000)"
+                                                      : "was u logged in DAC counts or another unit",
+           "? Convert u to volts (mV: divide by 1000; DAC counts: multiply by the converter's volts per count)");
+  }
   const double dt = e.sample_interval();
   for (std::size_t k = 1; k < n; ++k) {
     if (std::abs(e.t[k] - e.t[k - 1] - dt) > 1e-3 * dt) {

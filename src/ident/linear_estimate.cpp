@@ -71,11 +71,14 @@ IdentifiedModel linear_estimate(const Experiment& e, std::size_t rows, const Lin
   const Eigen::VectorXd y2 = -pick(fy[2]);
   const Eigen::VectorXd y1 = -pick(fy[1]);
 
-  // Candidate edges: the 0.05 V grid inside the range of u.
+  // Candidate edges: the 0.05 V grid inside the range of u (coarser beyond max_edges points).
   const auto [ulo, uhi] = std::minmax_element(u.begin(), u.end());
+  const double step =
+      std::max(options.edge_step_V, (*uhi - *ulo) / static_cast<double>(std::max<std::size_t>(options.max_edges, 2) - 1));
+  const double first = std::ceil(*ulo / step) * step;
   std::vector<double> edges;
-  for (double d = std::ceil(*ulo / options.edge_step_V) * options.edge_step_V; d <= *uhi; d += options.edge_step_V) {
-    edges.push_back(d);
+  for (std::size_t i = 0; i < options.max_edges && first + static_cast<double>(i) * step <= *uhi; ++i) {
+    edges.push_back(first + static_cast<double>(i) * step);
   }
   std::vector<Eigen::VectorXd> right(edges.size()), left(edges.size());
   std::vector<double> drive(rows);
@@ -91,6 +94,16 @@ IdentifiedModel linear_estimate(const Experiment& e, std::size_t rows, const Lin
   Eigen::Matrix2d g_yy;
   g_yy << y2.dot(y2), y2.dot(y1), y1.dot(y2), y1.dot(y1);
   const Eigen::Vector2d g_yt(y2.dot(target), y1.dot(target));
+  // Per edge: its inner products with y2, y1, itself and the target (once, not once per pair).
+  struct EdgeDots {
+    double y2, y1, self, target;
+  };
+  const auto dots = [&](const Eigen::VectorXd& v) { return EdgeDots{y2.dot(v), y1.dot(v), v.squaredNorm(), v.dot(target)}; };
+  std::vector<EdgeDots> rd(edges.size()), ld(edges.size());
+  for (std::size_t i = 0; i < edges.size(); ++i) {
+    rd[i] = dots(right[i]);
+    ld[i] = dots(left[i]);
+  }
   double best_ssr = std::numeric_limits<double>::infinity();
   IdentifiedModel best;
   bool found = false;
@@ -99,14 +112,14 @@ IdentifiedModel linear_estimate(const Experiment& e, std::size_t rows, const Lin
       Eigen::Matrix4d g;
       Eigen::Vector4d b;
       g.block<2, 2>(0, 0) = g_yy;
-      g(0, 2) = g(2, 0) = y2.dot(right[j]);
-      g(1, 2) = g(2, 1) = y1.dot(right[j]);
-      g(0, 3) = g(3, 0) = y2.dot(left[i]);
-      g(1, 3) = g(3, 1) = y1.dot(left[i]);
-      g(2, 2) = right[j].squaredNorm();
-      g(3, 3) = left[i].squaredNorm();
+      g(0, 2) = g(2, 0) = rd[j].y2;
+      g(1, 2) = g(2, 1) = rd[j].y1;
+      g(0, 3) = g(3, 0) = ld[i].y2;
+      g(1, 3) = g(3, 1) = ld[i].y1;
+      g(2, 2) = rd[j].self;
+      g(3, 3) = ld[i].self;
       g(2, 3) = g(3, 2) = right[j].dot(left[i]);
-      b << g_yt, right[j].dot(target), left[i].dot(target);
+      b << g_yt, rd[j].target, ld[i].target;
       const Eigen::LDLT<Eigen::Matrix4d> ldlt(g);
       if (ldlt.info() != Eigen::Success || !ldlt.isPositive()) continue;
       const Eigen::Vector4d theta = ldlt.solve(b);

@@ -37,6 +37,21 @@ IdentifiedPlant read_identified_plant(const std::string& path) {
   p.b_left = positive("b_left");
   p.b_right = positive("b_right");
   p.plant = load_scenario_file(path, Scenario{}).plant;
+  QualityFigures gate{};
+  std::size_t given = 0;
+  for (std::size_t i = 0; i < kQualityCheckCount; ++i) {
+    const toml::node_view<const toml::node> node = (*ident)[kQualityChecks[i].key];
+    if (!node) continue;
+    const std::optional<double> v = node.value<double>();
+    if (!v) throw ConfigError(path + ": identified." + kQualityChecks[i].key + " is not a number" + needs);
+    gate[i] = *v;
+    ++given;
+  }
+  if (given > 0 && given < kQualityCheckCount) {
+    throw ConfigError(path + ": [identified] holds only " + std::to_string(given) + " of the " +
+                      std::to_string(kQualityCheckCount) + " quality-gate figures (gate_*)" + needs);
+  }
+  if (given == kQualityCheckCount) p.gate = gate;
   return p;
 }
 

@@ -76,6 +76,7 @@ CandidateCost evaluate_candidate(const Scenario& candidate, const std::string& c
       ++ok;
     } else {
       ++cost.bad;
+      cost.failed += row[status] == "failed" ? 1 : 0;
     }
     cost.runs.push_back(r);
   }

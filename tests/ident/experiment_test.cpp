@@ -62,6 +62,20 @@ TEST(CheckIdentifiable, RejectsTimeThatDoesNotIncrease) {
   EXPECT_NE(reason(e).find("sample interval must be constant"), std::string::npos) << reason(e);
 }
 
+// Issue 24, item 6: a voltage in mV or DAC counts is named as a unit error (and never reaches the edge grid).
+TEST(CheckIdentifiable, RejectsVoltsInAnotherUnit) {
+  for (const double scale : {1000.0, 1e4, 1e300}) {
+    Experiment e = good();
+    for (double& u : e.u) u *= scale;
+    const std::string r = reason(e);
+    EXPECT_NE(r.find("which is not allowed: |u| must be at most 20 V"), std::string::npos) << r;
+    EXPECT_NE(r.find(scale <= 1000.0 ? "logged in mV" : "logged in DAC counts"), std::string::npos) << r;
+  }
+  Experiment e = good();
+  for (double& u : e.u) u *= 19.0 / 3.0;  // 19 V: allowed
+  EXPECT_EQ(reason(e), "accepted");
+}
+
 TEST(CheckIdentifiable, RejectsNonFinite) {
   Experiment e = good();
   e.y[5] = std::nan("");

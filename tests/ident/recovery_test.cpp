@@ -15,6 +15,7 @@
 #include "ehagp/ident/experiment.hpp"
 #include "ehagp/ident/linear_estimate.hpp"
 #include "ehagp/ident/output_error_fit.hpp"
+#include "ehagp/ident/quality_gate.hpp"
 #include "ehagp/plant/eha_plant.hpp"
 #include "support/vector_source.hpp"
 
@@ -72,6 +73,54 @@ TEST(Identification, RecoversAChangedPlant) {
   EXPECT_NEAR(fit.model.deadzone_right_V, truth.deadzone_right_V, 0.05);
   EXPECT_LT(fit.validation.nrmse, 0.05);
   for (const double ci : fit.ci95) EXPECT_TRUE(std::isfinite(ci) && ci > 0.0);
+
+  // Issue 24, item 7: a good identification passes the quality gate.
+  const QualityFigures gate = quality_figures(e, fit);
+  const std::vector<std::string> failures = quality_failures(gate);
+  EXPECT_TRUE(failures.empty()) << failures.front();
+  EXPECT_NEAR(gate[3], 1000.0 / q.omega_h_hz, 0.01 * 1000.0 / q.omega_h_hz);  // rate / omega_h
+
+  // The same fit against a y that does not belong to this u: the gate fails on VAF and correlation.
+  Experiment other = e;
+  for (std::size_t k = 0; k < other.rows(); ++k) other.y[k] = e.y[other.rows() - 1 - k];
+  OutputErrorFit stale = fit;
+  stale.validation = fit_quality(other.y, fit.y_sim, fit.estimation_rows, other.rows());
+  const std::vector<std::string> bad = quality_failures(quality_figures(other, stale));
+  ASSERT_GE(bad.size(), 2U);
+  EXPECT_EQ(bad.front().rfind("gate_vaf_percent = ", 0), 0U) << bad.front();
+  EXPECT_EQ(bad.back().rfind("gate_u_velocity_correlation = ", 0), 0U) << bad.back();
+}
+
+// Issue 24, item 7: each check fails alone at its documented threshold (docs/identify.md).
+TEST(QualityGate, EachCheckAtItsThreshold) {
+  const QualityFigures pass{99.0, 0.01, 0.001, 30.0, 0.2, 0.6};
+  EXPECT_TRUE(quality_failures(pass).empty());
+  const QualityFigures fail{89.9, 0.26, 0.051, 3.9, 0.0099, 0.099};
+  const char* keys[] = {"gate_vaf_percent", "gate_ci95_relative", "gate_edge_ci95_V", "gate_rate_per_omega_h",
+                        "gate_excitation_share", "gate_u_velocity_correlation"};
+  for (std::size_t i = 0; i < kQualityCheckCount; ++i) {
+    QualityFigures f = pass;
+    f[i] = fail[i];
+    const std::vector<std::string> failures = quality_failures(f);
+    ASSERT_EQ(failures.size(), 1U) << keys[i];
+    EXPECT_EQ(failures[0].rfind(std::string(keys[i]) + " = ", 0), 0U) << failures[0];
+    f[i] = std::nan("");  // a figure that could not be computed fails, never passes silently
+    EXPECT_EQ(quality_failures(f).size(), 1U) << keys[i];
+  }
+}
+
+// Issue 24, item 6: the dead-zone grid stays bounded for any range of u (no unbounded loop or allocation).
+TEST(Identification, LinearEstimateWorkIsBoundedForAnyVoltageRange) {
+  EhaParams truth;
+  Experiment e = record(truth);
+  const auto est = static_cast<std::size_t>(0.7 * static_cast<double>(e.rows()));
+  for (double& u : e.u) u *= 1e300;
+  try {
+    linear_estimate(e, est);
+  } catch (const IdentificationError&) {
+    // no physical model on that grid: a clean rejection
+  }
+  SUCCEED();
 }
 
 TEST(Identification, RejectsALogWithoutExcitation) {

@@ -38,7 +38,18 @@ struct ExcitationParams {
   void validate() const;
 };
 
-// Samples at t = k / rate, k = 0 .. duration * rate. Validates. Allocates the result.
+// What excitation(p) costs: its samples (duration * rate + 1), the sines it
+// evaluates (samples x lines for a multisine, samples for a chirp) and the bytes
+// it holds (the result, sizeof(VoltageSample) per sample). Does not validate.
+struct ExcitationCost {
+  double samples = 0.0;
+  double sines = 0.0;
+  double memory_bytes = 0.0;
+};
+ExcitationCost excitation_cost(const ExcitationParams& p);
+
+// Samples at t = k / rate, k = 0 .. duration * rate. Validates. Allocates the
+// result and nothing else (excitation_cost(p).memory_bytes).
 std::vector<VoltageSample> excitation(const ExcitationParams& p);
 
 }  // namespace ehagp

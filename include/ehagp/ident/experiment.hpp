@@ -27,12 +27,16 @@ struct Experiment {
 
 inline constexpr std::size_t kMinExperimentRows = 1000;
 inline constexpr double kMinExperimentDuration_s = 5.0;
+// Largest |u| of a log, V: servo-valve amplifiers take about +-10 V; a log in mV or
+// DAC counts is far above (and would make the dead-zone grid unbounded).
+inline constexpr double kMaxExperimentVoltage_V = 20.0;
 
 // Throws IdentificationError naming what is wrong and what is needed: columns
 // of different lengths, a non-finite value, fewer than kMinExperimentRows rows
 // or kMinExperimentDuration_s seconds (too short), a time that does not
 // increase or a step that is not constant (within 1e-3), u without variation
-// (no excitation), y that does not move, u sitting at its extreme values in
+// (no excitation), |u| above kMaxExperimentVoltage_V (the message names the
+// likely unit error: mV, DAC counts), y that does not move, u sitting at its extreme values in
 // more than 2% of the rows (saturated). Source names the log in messages.
 void check_identifiable(const Experiment& e, const std::string& source);
 

@@ -39,6 +39,7 @@ struct CandidateCost {
   std::string folder;             // the sweep folder of this evaluation
   std::vector<RunOutcome> runs;   // in draw order
   std::size_t bad = 0;            // diverged or failed
+  std::size_t failed = 0;         // of bad: failed to run (status "failed": an error, not a divergence)
   double mean_rms_m = 0.0;        // over the completed runs
   double worst_rms_m = 0.0;
   double mean_tv_V = 0.0;
