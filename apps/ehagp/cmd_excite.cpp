@@ -1,26 +1,53 @@
 // `ehagp excite --out U.csv`: the voltage of an identification experiment (t,u),
 // for `simulate --input` or a rig.
 
+#include <cstdio>
 #include <iostream>
 
 #include "command.hpp"
 #include "ehagp/common/text.hpp"
 #include "ehagp/ident/excitation.hpp"
 #include "ehagp/io/atomic_file.hpp"
+#include "ehagp/io/errors.hpp"
 
 namespace ehagp::cli {
 namespace {
+
+// Without --force, excite holds at most this much and evaluates at most this many sines
+// (1e8 sines took 1.7 s of CPU: `excite --duration 100 --rate 1000 --lines 1000`).
+constexpr double kExciteMemoryLimitBytes = 1e9;
+constexpr double kExciteSineLimit = 1e9;
 
 struct ExciteOptions {
   ExcitationParams params;
   std::string kind = "multisine";
   std::string out;
   double stroke_m = 0.2;
+  bool force = false;
 };
+
+// ConfigError, before any work, when the excitation would hold or compute more than the limits.
+void check_excitation_cost(const ExcitationParams& p, bool force) {
+  const ExcitationCost c = excitation_cost(p);
+  if (force) return;
+  char buf[320];
+  if (c.memory_bytes > kExciteMemoryLimitBytes) {
+    std::snprintf(buf, sizeof buf, "excite: %.3g samples (--duration x --rate) would hold about %.3g GB in memory, "
+                  "above the %.3g GB limit", c.samples, c.memory_bytes / 1e9, kExciteMemoryLimitBytes / 1e9);
+  } else if (c.sines > kExciteSineLimit) {
+    std::snprintf(buf, sizeof buf, "excite: %.3g samples x %d lines would evaluate %.3g sines, above the limit of "
+                  "%.3g (about 17 s of CPU)", c.samples, p.lines, c.sines, kExciteSineLimit);
+  } else {
+    return;
+  }
+  throw ConfigError(std::string(buf) + ": shorten --duration, lower --rate or --lines, or pass --force");
+}
 
 int excite(ExciteOptions o) {
   o.params.kind = parse_mode<ExcitationKind>("--kind", o.kind);
   if (!(o.stroke_m > 0.0)) throw std::invalid_argument("--stroke must be > 0 m");
+  o.params.validate();
+  check_excitation_cost(o.params, o.force);
   const std::vector<VoltageSample> u = excitation(o.params);
   AtomicFile out(o.out);
   std::ostream& os = out.stream();
@@ -54,6 +81,7 @@ void add_excite_command(CLI::App& app, Action& action) {
   cmd->add_option("--seed", p.seed, "multisine: phase seed")->capture_default_str();
   cmd->add_option("--stroke", opts->stroke_m, "usable stroke, m: sets the --hold-gain suggested for simulate")
       ->capture_default_str();
+  cmd->add_flag("--force", opts->force, "run even when estimated above 1 GB of memory or 1e9 sine evaluations");
   cmd->callback([opts, &action] { action = [opts] { return excite(*opts); }; });
 }
 

@@ -1,5 +1,6 @@
 #include "ehagp/io/reference_csv.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <fstream>
@@ -22,9 +23,11 @@ constexpr const char* kExpected = "t,xd or t,xd,xd_dot,xd_ddot,xd_dddot (s, m, m
 
 class ReferenceReader {
  public:
-  explicit ReferenceReader(const std::string& path) : in_(path, std::ios::binary), path_(path) {
+  // The regular-file check comes first: a FIFO or a device is never opened (opening a FIFO blocks).
+  explicit ReferenceReader(const std::string& path) : path_(path) {
     std::error_code ec;
     if (!fs::is_regular_file(path, ec)) fail_file("is not a regular file");
+    in_.open(path, std::ios::binary);
     if (!in_) fail_file("cannot be opened");
   }
 
@@ -48,12 +51,13 @@ class ReferenceReader {
         }
         const std::string_view cell = trim_cell(rest.substr(0, comma));
         double v = 0.0;
+        // The messages never quote the file (it may be any file a scenario names): the column and the rule only.
         if (!parse_number(cell, v) || !std::isfinite(v)) {
-          fail(std::string(kColumns[k]) + " = \"" + std::string(cell) + "\" is not a finite number");
+          fail("cell " + std::to_string(k + 1) + " (" + std::string(kColumns[k]) +
+               ") is not a finite number: expected a number in every cell");
         }
         if (k == 0 && !c.t.empty() && !(v > c.t.back())) {
-          fail("t = " + std::string(cell) + " is not after the row before (t = " + shortest_double(c.t.back()) +
-               "): t must increase strictly");
+          fail("t is not after the row before: t must increase strictly");
         }
         out[k]->push_back(v);
         if (comma != std::string_view::npos) rest.remove_prefix(comma + 1);
@@ -64,22 +68,27 @@ class ReferenceReader {
   }
 
  private:
-  // 2 or 5, or fails.
+  // 2 or 5, or fails (naming the cells, never their text).
   std::size_t header_width(const std::string& line) const {
-    std::string names;
     std::string_view rest(line);
-    std::size_t width = 0;
+    std::size_t cells = 0;
+    std::size_t matching = 0;  // leading cells that are the expected names
     for (;;) {
       const std::size_t comma = rest.find(',');
       const std::string_view cell = trim_cell(rest.substr(0, comma));
-      names += std::string(names.empty() ? "" : ",") + std::string(cell);
-      if (width >= kColumns.size() || cell != kColumns[width]) width = kColumns.size() + 1;
-      ++width;
+      if (matching == cells && cells < kColumns.size() && cell == kColumns[cells]) ++matching;
+      ++cells;
       if (comma == std::string_view::npos) break;
       rest.remove_prefix(comma + 1);
     }
-    if (width != 2 && width != 5) fail("the header is \"" + names + "\": expected " + kExpected);
-    return width;
+    if (matching != cells || (cells != 2 && cells != 5)) {
+      fail("the header (" + std::to_string(cells) + " cell(s)) is not the expected one" +
+           (matching < cells && matching < kColumns.size()
+                ? ": cell " + std::to_string(matching + 1) + " should be \"" + std::string(kColumns[matching]) + "\""
+                : std::string()) +
+           "; expected " + kExpected);
+    }
+    return cells;
   }
 
   bool next_line(std::string& line) {
@@ -115,10 +124,25 @@ class ReferenceReader {
   std::size_t line_ = 0;
 };
 
+// The knots of sampled_reference.hpp lie every smoothing_s / 2 over the file's span: at most
+// kMaxReferenceKnots, so a tiny smoothing_s is a bad input, not an allocation of billions.
+void check_knot_count(const ReferenceColumns& c, double smoothing_s, const std::string& path) {
+  if (!c.velocity.empty() || c.t.size() < 2 || !(std::isfinite(smoothing_s) && smoothing_s > 0.0)) return;
+  const double span = c.t.back() - c.t.front();
+  const double knots = std::ceil(span / (0.5 * std::min(smoothing_s, span)));
+  if (knots <= static_cast<double>(kMaxReferenceKnots)) return;
+  const std::string least = shortest_double(2.0 * span / static_cast<double>(kMaxReferenceKnots));
+  throw FieldError("trajectory.smoothing_s", shortest_double(smoothing_s), ">= " + least + " s",
+                   path + ": trajectory.smoothing_s = " + shortest_double(smoothing_s) + " s over the file's " +
+                       shortest_double(span) + " s needs " + shortest_double(knots) + " knots (one every smoothing_s / 2), " +
+                       "more than the " + std::to_string(kMaxReferenceKnots) + " allowed: it must be >= " + least + " s");
+}
+
 }  // namespace
 
 std::shared_ptr<const SampledReference> read_reference_csv(const std::string& path, double smoothing_s) {
   const ReferenceColumns columns = ReferenceReader(path).read();
+  check_knot_count(columns, smoothing_s, path);
   try {
     return std::make_shared<const SampledReference>(columns, smoothing_s, path);
   } catch (const FieldError&) {

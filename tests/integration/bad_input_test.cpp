@@ -73,8 +73,10 @@ std::vector<BadInput> config_rows() {
       row("cfg_reference_non_monotonic", "reference_non_monotonic.toml",
           {"reference_non_monotonic.csv:4: ", "increase strictly"}),
       row("cfg_reference_too_short", "reference_too_short.toml", {"reference_too_short.csv", "3 sample(s)", "at least 4"}),
-      row("cfg_reference_non_finite", "reference_non_finite.toml", {"reference_non_finite.csv:3: ", "xd = \"nan\"", "finite"}),
-      row("cfg_reference_header", "reference_header.toml", {"reference_header.csv:1: ", "time,position", "t,xd"}),
+      // Issue 24, item 15: the messages name the line and the cell, never the file's text.
+      row("cfg_reference_non_finite", "reference_non_finite.toml", {"reference_non_finite.csv:3: ", "cell 2 (xd)", "finite"}),
+      row("cfg_reference_header", "reference_header.toml",
+          {"reference_header.csv:1: ", "cell 1 should be \"t\"", "t,xd"}),
       row("cfg_reference_missing", "reference_missing.toml", {":3: trajectory.file", "does_not_exist.csv", "not a regular file"}),
       row("cfg_reference_no_file", "reference_no_file.toml", {"trajectory.file is empty"}),
       row("cfg_unknown_compensator", "unknown_compensator.toml", {":2: controller.compensator", "magic"}),

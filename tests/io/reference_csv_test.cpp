@@ -88,11 +88,13 @@ TEST_F(ReferenceCsv, FileBesideTheScenarioReproducesTheFunction) {
 
 TEST_F(ReferenceCsv, MalformedFilesNameTheLine) {
   EXPECT_NE(error_of("").find("bad.csv:1: the file is empty"), std::string::npos) << error_of("");
-  EXPECT_NE(error_of("t,x\n0,0\n").find(":1: the header is \"t,x\""), std::string::npos) << error_of("t,x\n0,0\n");
+  EXPECT_NE(error_of("t,x\n0,0\n").find(":1: the header (2 cell(s)) is not the expected one: cell 2 should be \"xd\""),
+            std::string::npos)
+      << error_of("t,x\n0,0\n");
   const std::string backwards = "t,xd\n0,0\n0.1,0\n0.1,0\n0.3,0\n";
-  EXPECT_NE(error_of(backwards).find(":4: t = 0.1 is not after"), std::string::npos) << error_of(backwards);
+  EXPECT_NE(error_of(backwards).find(":4: t is not after the row before"), std::string::npos) << error_of(backwards);
   const std::string inf = "t,xd\n0,0\n0.1,inf\n";
-  EXPECT_NE(error_of(inf).find(":3: xd = \"inf\" is not a finite number"), std::string::npos) << error_of(inf);
+  EXPECT_NE(error_of(inf).find(":3: cell 2 (xd) is not a finite number"), std::string::npos) << error_of(inf);
   const std::string wide = "t,xd\n0,0,1\n";
   EXPECT_NE(error_of(wide).find(":2: the row does not have 2 cells"), std::string::npos) << error_of(wide);
   const std::string short_file = "t,xd\n0,0\n0.1,0\n";

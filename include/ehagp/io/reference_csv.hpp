@@ -17,12 +17,17 @@ namespace ehagp {
 
 // Most data rows (each holds about 100 B in memory: 100 MB).
 inline constexpr std::size_t kMaxReferenceRows = 1'000'000;
+// Most knots of the interpolation (one every smoothing_s / 2; 4 values each: 32 MB).
+inline constexpr std::size_t kMaxReferenceKnots = 1'000'000;
 
 // Reads and interpolates the file. InputError naming path:line for what is not a
 // regular readable file, an empty file, another header, a row of the wrong length,
 // a cell that is not a finite number, t not strictly increasing, too many rows;
-// naming the path for too few rows (2, or 4 without derivatives). FieldError
-// (trajectory.smoothing_s) for a window too narrow for the file's rate. Allocates.
+// naming the path for too few rows (2, or 4 without derivatives); a FIFO or a
+// device is refused before it is opened. The messages never quote the file's
+// text (line number and what was expected). FieldError (trajectory.smoothing_s)
+// for a window too narrow for the file's rate, or one that needs more than
+// kMaxReferenceKnots knots. Allocates.
 std::shared_ptr<const SampledReference> read_reference_csv(const std::string& path, double smoothing_s);
 
 // The scenario loader's step for kind = "csv": trajectory.file made absolute (a
