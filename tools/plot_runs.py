@@ -14,7 +14,9 @@ when there are several folders, or by --labels (one per run, in order). A diverg
 for the y-limits and marked by a dotted line.
 The figure is WIDTH x (0.7 + 1.6 rows) inches at 150 dpi, WIDTH = 7 in overlaid and max(7, 3.2 runs) in stacked:
 four overlaid panels give a 1050 x 1065 pixel PNG. Written as FILE.partial, then renamed.
-Exit status 2 for a folder without runs, an unknown column or a wrong number of labels; 3 without matplotlib.
+Exit status 2 for a folder without runs, an unknown column, a wrong number of labels, a log without data rows,
+a metrics.json that is not JSON, a file that is not UTF-8, or more than MAX_PANELS panels (columns x stacked runs);
+3 without matplotlib.
 """
 import argparse
 import pathlib
@@ -32,6 +34,7 @@ WIDTH = 7.0
 STACKED_WIDTH_PER_RUN = 3.2
 ROW = 1.6
 MARGIN = 0.7
+MAX_PANELS = 48  # columns x (stacked) runs: beyond, the figure is too large to read (and to render)
 
 
 def load_all(dirs, columns, labels):
@@ -95,12 +98,15 @@ def main():
     columns = a.columns.split(",") if a.columns else list(PAPER)
     try:
         runs = load_all(a.dirs, columns, a.labels.split(",") if a.labels else None)
+        stacked = a.stacked and len(runs) > 1
+        ncols = len(runs) if stacked else 1
+        if len(columns) * ncols > MAX_PANELS:
+            raise RunError(f"{len(columns)} columns x {ncols} runs = {len(columns) * ncols} panels: at most "
+                           f"{MAX_PANELS} are allowed (fewer --columns, or overlay instead of --stacked)")
     except RunError as e:
         print(f"plot_runs: {e}", file=sys.stderr)
         return 2
     colors = [f"C{i % 10}" for i in range(len(runs))]
-    stacked = a.stacked and len(runs) > 1
-    ncols = len(runs) if stacked else 1
     width = max(WIDTH, STACKED_WIDTH_PER_RUN * len(runs)) if stacked else WIDTH
     fig, axes = plt.subplots(len(columns), ncols, figsize=(width, MARGIN + ROW * len(columns)), sharex=True,
                              sharey="row" if stacked else False, squeeze=False)

@@ -20,17 +20,44 @@ def read_columns(csv, columns):
     """name -> float array for the named columns of a log.csv (its header row names them). A log with empty cells
     (a value that was not finite) is read again by genfromtxt, which makes them NaN."""
     csv = pathlib.Path(csv)
-    with open(csv) as f:
-        head = f.readline().strip().split(",")
-    missing = [c for c in columns if c not in head]
-    if missing:
-        raise RunError(f"{csv}: no column {', '.join(missing)} (it has {', '.join(head)})")
-    index = [head.index(c) for c in columns]
     try:
-        data = np.loadtxt(csv, delimiter=",", skiprows=1, usecols=index, ndmin=2)
-    except ValueError:
-        data = np.atleast_2d(np.genfromtxt(csv, delimiter=",", skip_header=1, usecols=index))
+        with open(csv, encoding="utf-8") as f:
+            head = f.readline().strip().split(",")
+            if not f.readline().strip():
+                raise RunError(f"{csv}: no data rows after the header: the run wrote no tick (give a run that ran)")
+        missing = [c for c in columns if c not in head]
+        if missing:
+            raise RunError(f"{csv}: no column {', '.join(missing)} (it has {', '.join(head)})")
+        index = [head.index(c) for c in columns]
+        try:
+            data = np.loadtxt(csv, delimiter=",", skiprows=1, usecols=index, ndmin=2, encoding="utf-8")
+        except ValueError:
+            data = np.atleast_2d(np.genfromtxt(csv, delimiter=",", skip_header=1, usecols=index, encoding="utf-8"))
+    except UnicodeDecodeError as e:
+        raise RunError(f"{csv}: not UTF-8 text at byte {e.start}: a log.csv of ehagp is ASCII CSV") from None
+    except ValueError as e:
+        raise RunError(f"{csv}: not a log of numbers ({e}): give the log.csv of `ehagp run`") from None
+    if data.shape[0] == 0 or data.shape[1] != len(columns):
+        raise RunError(f"{csv}: no data rows with the columns {', '.join(columns)}")
     return {c: data[:, i] for i, c in enumerate(columns)}
+
+
+def read_metrics(path):
+    """metrics.json as a dict ({} when there is none); RunError when it is not a JSON object of UTF-8 text."""
+    path = pathlib.Path(path)
+    if not path.is_file():
+        return {}
+    try:
+        metrics = json.loads(path.read_text(encoding="utf-8"))
+    except UnicodeDecodeError as e:
+        raise RunError(f"{path}: not UTF-8 text at byte {e.start}: give the metrics.json of `ehagp run`") from None
+    except json.JSONDecodeError as e:
+        raise RunError(f"{path}:{e.lineno}: not JSON ({e.msg}): give the metrics.json of `ehagp run`") from None
+    if not isinstance(metrics, dict):
+        raise RunError(f"{path}: not a JSON object: give the metrics.json of `ehagp run`")
+    if metrics.get("diverged") and not isinstance(metrics.get("diverged_time_s"), (int, float)):
+        raise RunError(f"{path}: diverged without a numeric diverged_time_s: give the metrics.json of `ehagp run`")
+    return metrics
 
 
 def diverged(run):
@@ -48,14 +75,17 @@ def load_run(folder, columns, label=None):
     log (the columns), fields (the log schema, name -> field, or None) and metrics."""
     folder = pathlib.Path(folder)
     csv = folder / "log.csv"
-    metrics_file = folder / "metrics.json"
-    metrics = json.loads(metrics_file.read_text()) if metrics_file.is_file() else {}
-    name = metrics.get("controller") or folder.name
+    metrics = read_metrics(folder / "metrics.json")
+    name = str(metrics.get("controller") or folder.name)
     label = label or LABELS.get(name, name)
     if metrics.get("diverged"):
         label += f"\n(diverged at t = {metrics['diverged_time_s']:.2f} s)"
-    return dict(folder=folder, name=name, label=label, log=read_columns(csv, columns),
-                fields=record_schema.log_fields(csv), metrics=metrics)
+    log = read_columns(csv, columns)
+    try:
+        fields = record_schema.log_fields(csv)
+    except (UnicodeDecodeError, ValueError, KeyError, TypeError) as e:  # JSONDecodeError is a ValueError
+        raise RunError(f"{csv.with_name('log.schema.json')}: not the log schema of `ehagp run` ({e})") from None
+    return dict(folder=folder, name=name, label=label, log=log, fields=fields, metrics=metrics)
 
 
 def run_folders(folder):

@@ -1,10 +1,13 @@
 // `ehagp plot DIR...`: any runs in one figure (`run` folders, `compare`
 // folders, a mix), overlaid or stacked, by tools/plot_runs.py.
 
+#include <filesystem>
 #include <iostream>
 
 #include "command.hpp"
 #include "ehagp/io/errors.hpp"
+#include "ehagp/io/file_roles.hpp"
+#include "experiment.hpp"
 #include "figure_script.hpp"
 #include "interrupt.hpp"
 
@@ -30,17 +33,32 @@ int plot(const PlotOptions& o) {
   if (!png && !o.out.ends_with(".pdf")) {
     throw InputError("--out " + o.out + ": the figure's file must end in .png or .pdf");
   }
-  std::vector<std::string> args = o.dirs;
-  args.insert(args.end(), {"--out", o.out});
+  std::vector<RolePath> inputs;
+  for (const std::string& dir : o.dirs) {
+    inputs.push_back({dir, "a run folder"});
+    for (const auto& files : {run_folder_files(dir), compare_folder_files(dir)}) {
+      for (const RolePath& f : files) inputs.push_back({f.path, "a run's file"});
+    }
+  }
+  refuse_outputs_over_inputs({{o.out, "--out"}}, inputs);
+  std::vector<std::string> args{"--out", o.out};
   if (!o.labels.empty()) args.insert(args.end(), {"--labels", joined(o.labels)});
   if (!o.columns.empty()) args.insert(args.end(), {"--columns", joined(o.columns)});
   if (o.stacked) args.emplace_back("--stacked");
+  args.emplace_back("--");  // the folders after it: a folder named -h is a folder, not an option
+  args.insert(args.end(), o.dirs.begin(), o.dirs.end());
   const auto& stop = install_interrupt_handler();
   int script_exit = -1;
   switch (run_figure_script("plot_runs.py", args, stop, std::cerr, "plot", &script_exit)) {
-    case FigureResult::kDrawn:
+    case FigureResult::kDrawn: {
+      std::error_code ec;
+      if (!std::filesystem::exists(o.out, ec)) {
+        std::cerr << "plot: tools/plot_runs.py ended without writing " << o.out << "\n";
+        return kExitFailure;
+      }
       std::cerr << "plot: wrote " << o.out << "\n";
       return kExitOk;
+    }
     case FigureResult::kInterrupted:
       return kExitInterrupted;
     case FigureResult::kFailed:  // plot_runs.py exits 2 for a folder without runs, an unknown column, wrong labels
