@@ -32,3 +32,7 @@ add_dependencies(cli_manners_test ehagp_cli)
 # Issue 17: ehagp plot (PNG size, folders of run and compare) and compare --controllers.
 ehagp_add_test(plot_test plot_test.cpp)
 add_dependencies(plot_test ehagp_cli)
+
+# Issue 24: outputs over inputs by inode, identify's bounds and quality gate, tune's exits, plot, late refusals.
+ehagp_add_test(reliability24_test reliability24_test.cpp)
+add_dependencies(reliability24_test ehagp_cli)
