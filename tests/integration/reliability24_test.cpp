@@ -182,6 +182,19 @@ TEST_F(Reliability24, TuneWritesNothingWhenNoRunCompletes) {
   EXPECT_FALSE(fs::exists(work_ / "t.toml"));
 }
 
+// Item 8: runs that fail to run (a mismatch draw crosses the dead-zone edges: an invalid plant) are
+// reported as failed, not as diverged.
+TEST_F(Reliability24, TuneReportsFailedRunsApartFromDivergences) {
+  write_text(work_ / "dz.toml", "[plant]\ndeadzone_left_V = 0.5\ndeadzone_right_V = 0.55\n[identified]\na1 = 1.5e5\n"
+                                "b_left = 340.0\nb_right = 420.0\n");
+  const CliResult r = cli({"tune", "--plant", "dz.toml", "--rate", "100", "--set", "simulation.duration_s=1", "--draws",
+                           "6", "--candidates", "1", "--jobs", "1", "--out", "t.toml"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("| 0 of 6, 2 failed to run |"), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find("| 2 of 6 |"), std::string::npos) << r.out;
+  EXPECT_NE(slurp(work_ / "t_report.md").find("0 diverged, 2 failed to run"), std::string::npos);
+}
+
 // Item 12: plot exits 2 with a message on bad run folders; a folder named -h is a folder.
 TEST_F(Reliability24, PlotRefusesBadRunsWithExitTwo) {
   if (!python_with_matplotlib()) GTEST_SKIP() << "no /usr/bin/python3 with matplotlib";
