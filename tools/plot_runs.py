@@ -4,7 +4,7 @@
 Usage: /usr/bin/python3 tools/plot_runs.py DIR... --out FILE.png|FILE.pdf [--labels A,B,...] [--columns x,u,...]
        [--stacked]
 
-A DIR holding log.csv is one run; a DIR holding <controller>/log.csv (smc, smc-gp, smc-oracle) is a compare folder,
+A DIR holding log.csv is one run; a DIR holding <controller>/log.csv (one per controller kind) is a compare folder,
 each controller a run. --columns names log.csv columns (its log.schema.json), one panel each, against t; the default
 is the paper's four panels: x (with the reference xd dashed on top), u, e and d_hat (with each run's true d_true
 faint). Each panel's y-label is the column, its unit from the schema (m shown as mm) and its meaning. Overlaid
@@ -14,14 +14,16 @@ when there are several folders, or by --labels (one per run, in order). A diverg
 for the y-limits and marked by a dotted line.
 The figure is WIDTH x (0.7 + 1.6 rows) inches at 150 dpi, WIDTH = 7 in overlaid and max(7, 3.2 runs) in stacked:
 four overlaid panels give a 1050 x 1065 pixel PNG. Written as FILE.partial, then renamed.
-Exit status 2 for a folder without runs, an unknown column or a wrong number of labels; 3 without matplotlib.
+Exit status 2 for a folder without runs, an unknown column, a wrong number of labels, a log without data rows,
+a metrics.json that is not JSON, a file that is not UTF-8, or more than MAX_PANELS panels (columns x stacked runs);
+3 without matplotlib.
 """
 import argparse
 import pathlib
 import sys
 
 import figure_setup  # noqa: I100  (first: exits 3 without matplotlib)
-from figure_setup import plt, save, set_ylim
+from figure_setup import figure, save, set_ylim
 from run_logs import RunError, diverged, load_run, readable, run_folders
 
 PAPER = ("x", "u", "e", "d_hat")  # the panels of the paper's Figs. 2a, 2b, 3a, 3b
@@ -32,6 +34,10 @@ WIDTH = 7.0
 STACKED_WIDTH_PER_RUN = 3.2
 ROW = 1.6
 MARGIN = 0.7
+# Fixed margins, in: the panels' left edge (y tick labels and label), the overlaid legend's column on the right,
+# the t axis below, the first title above; the gap between rows holds the next panel's title.
+LEFT, RIGHT, RIGHT_STACKED, BOTTOM, TOP, ROW_GAP, COLUMN_GAP = 0.75, 1.75, 0.15, 0.42, 0.22, 0.36, 0.12
+MAX_PANELS = 48  # columns x (stacked) runs: beyond, the figure is too large to read (and to render)
 
 
 def load_all(dirs, columns, labels):
@@ -95,15 +101,22 @@ def main():
     columns = a.columns.split(",") if a.columns else list(PAPER)
     try:
         runs = load_all(a.dirs, columns, a.labels.split(",") if a.labels else None)
+        stacked = a.stacked and len(runs) > 1
+        ncols = len(runs) if stacked else 1
+        if len(columns) * ncols > MAX_PANELS:
+            raise RunError(f"{len(columns)} columns x {ncols} runs = {len(columns) * ncols} panels: at most "
+                           f"{MAX_PANELS} are allowed (fewer --columns, or overlay instead of --stacked)")
     except RunError as e:
         print(f"plot_runs: {e}", file=sys.stderr)
         return 2
     colors = [f"C{i % 10}" for i in range(len(runs))]
-    stacked = a.stacked and len(runs) > 1
-    ncols = len(runs) if stacked else 1
     width = max(WIDTH, STACKED_WIDTH_PER_RUN * len(runs)) if stacked else WIDTH
-    fig, axes = plt.subplots(len(columns), ncols, figsize=(width, MARGIN + ROW * len(columns)), sharex=True,
-                             sharey="row" if stacked else False, squeeze=False)
+    right = RIGHT_STACKED if stacked else RIGHT
+    panel_h = (MARGIN + ROW * len(columns) - BOTTOM - TOP - ROW_GAP * (len(columns) - 1)) / len(columns)
+    panel_w = (width - LEFT - right - COLUMN_GAP * (ncols - 1)) / ncols
+    fig = figure(width, MARGIN + ROW * len(columns), left=LEFT, right=right, bottom=BOTTOM, top=TOP,
+                 hspace=ROW_GAP / panel_h, wspace=COLUMN_GAP / panel_w)
+    axes = fig.subplots(len(columns), ncols, sharex=True, sharey="row" if stacked else False, squeeze=False)
     for row, column in enumerate(columns):
         for col in range(ncols):
             shown = [runs[col]] if stacked else runs
@@ -118,7 +131,6 @@ def main():
             axes[0, col].set_title(run["label"], fontsize=8, loc="right", pad=2, color=colors[col])
     else:
         axes[0, 0].legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=7, frameon=False)
-    fig.tight_layout(pad=0.4)
     a.out.parent.mkdir(parents=True, exist_ok=True)
     save(fig, a.out, dpi=DPI)
     print(f"plot_runs: wrote {a.out} ({len(runs)} runs, {', '.join(columns)})", file=sys.stderr)
@@ -126,4 +138,4 @@ def main():
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    figure_setup.run(main)

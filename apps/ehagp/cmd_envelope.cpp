@@ -16,6 +16,7 @@
 #include "ehagp/common/field_error.hpp"
 #include "ehagp/common/markdown_cell.hpp"
 #include "ehagp/common/text.hpp"
+#include "ehagp/control/controller_kinds.hpp"
 #include "ehagp/io/atomic_file.hpp"
 #include "ehagp/io/errors.hpp"
 #include "ehagp/scenario/envelope_check.hpp"
@@ -116,9 +117,9 @@ int envelope(const EnvelopeOptions& o) {
   base.validate();
   for (const std::string& c : o.controllers) {
     try {
-      parse_named(controller_table(), "--controllers", c);
+      controller_kind(c);
     } catch (const FieldError& e) {
-      throw ConfigError(e.what());
+      throw ConfigError(std::string("--controllers: ") + e.what());
     }
   }
   const std::vector<std::string> controllers = o.controllers.empty() ? controller_names() : o.controllers;
@@ -182,8 +183,10 @@ void add_envelope_command(CLI::App& app, Action& action) {
   CLI::App* cmd = app.add_subcommand(
       "envelope", "the envelope study: cosines at 10 % and 50 % of A_max(f) and two steps, every controller");
   opts->scenario.add_to(*cmd, "cobem2019-1khz-noisy");
+  const std::vector<std::string> kinds = controller_names();
   cmd->add_option("--controllers", opts->controllers,
-                  "comma-separated, of " + join_names(names_in(controller_table())) + " (default: all of them)")
+                  "comma-separated, of " + join_names(std::vector<std::string_view>(kinds.begin(), kinds.end())) +
+                      " (default: all of them)")
       ->delimiter(',');
   cmd->add_option("--jobs", opts->jobs, "threads (default: one per core)");
   cmd->add_option("--out", opts->out, "output folder: envelope.csv, envelope.md, envelope.png")->capture_default_str();

@@ -4,8 +4,11 @@
 // search through the sweep engine. Writes scenario.toml (`base` + the changed
 // fields), OUT_report.md and the robustness figure.
 
+#include <charconv>
 #include <chrono>
+#include <cstdint>
 #include <cstdio>
+#include <limits>
 #include <filesystem>
 #include <iostream>
 #include <sstream>
@@ -14,6 +17,9 @@
 #include "ehagp/common/text.hpp"
 #include "ehagp/io/atomic_file.hpp"
 #include "ehagp/io/config_file.hpp"
+#include "ehagp/io/errors.hpp"
+#include "ehagp/io/file_roles.hpp"
+#include "ehagp/scenario/simulation_check.hpp"
 #include "ehagp/scenario/rate_design.hpp"
 #include "ehagp/tune/first_guess.hpp"
 #include "ehagp/tune/plain_gain.hpp"
@@ -36,16 +42,48 @@ constexpr double kPlainTvGrowth = 2.0;
 
 struct TuneOptions {
   std::string plant;
+  std::string controller = "smc-gp";
   std::string base = "cobem2019";
   std::vector<std::string> sets;
   std::string out;
   TuneTarget target;
   std::size_t draws = 24;
   std::size_t candidates = 40;
-  std::uint64_t seed = 1;
+  std::string seed = "1";  // checked and parsed by parse_seed: the sweep spec holds it as a TOML integer
   unsigned jobs = 0;
+  bool force = false;
   std::string command;
 };
+
+// --seed as an integer in [0, 2^63 - 1] (a TOML integer is a signed 64-bit one).
+std::uint64_t parse_seed(const std::string& text) {
+  std::int64_t v = 0;
+  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
+  if (text.empty() || ec != std::errc() || end != text.data() + text.size() || v < 0) {
+    throw std::invalid_argument("--seed = " + text + " is not allowed: it must be an integer in [0, " +
+                                std::to_string(std::numeric_limits<std::int64_t>::max()) + "]");
+  }
+  return static_cast<std::uint64_t>(v);
+}
+
+// Refuses (ConfigError, exit 2) a plant that fails identify's quality gate unless force; warns when it has none.
+void check_gate(const IdentifiedPlant& plant, bool force) {
+  if (!plant.gate) {
+    std::cerr << "tune: warning: " << plant.path << " carries no quality gate (gate_* in [identified]: written by "
+              << "hand or by an older `ehagp identify`); its fit is not checked\n";
+    return;
+  }
+  const std::vector<std::string> failures = quality_failures(*plant.gate);
+  if (failures.empty()) return;
+  std::string list;
+  for (const std::string& f : failures) list += "\n  " + f;
+  if (!force) {
+    throw ConfigError(plant.path + " fails identify's quality gate (docs/identify.md):" + list +
+                      "\na controller tuned on it would be tuned on a wrong plant; identify again, or pass --force "
+                      "to tune it anyway");
+  }
+  std::cerr << "tune: warning: --force: tuning " << plant.path << ", which fails the quality gate:" << list << "\n";
+}
 
 void check(const TuneOptions& o) {
   const auto fail = [](const std::string& what) { throw std::invalid_argument(what); };
@@ -55,9 +93,22 @@ void check(const TuneOptions& o) {
     fail("--draws = " + std::to_string(o.draws) + " is not allowed: it must be in [1, " + std::to_string(kMaxDraws) + "]");
   }
   if (o.candidates < 1) fail("--candidates = 0 is not allowed: at least 1 (the first guess)");
+  // A kind a rig can run that has knobs: one with the GP (plain SMC's kappa comes with it) or a servo loop.
+  const auto tunable = [](const ControllerKind& k) {
+    return !k.simulator_only && (k.servo != nullptr || k.compensator == CompensatorKind::kGp);
+  };
+  if (!tunable(controller_kind(o.controller))) {  // (an unknown name: FieldError naming the kinds)
+    std::string names;
+    for (const ControllerKind& k : controller_kinds()) {
+      if (tunable(k)) names += (names.empty() ? "" : ", ") + std::string(k.name);
+    }
+    fail("--controller " + o.controller + " is not allowed: tune designs a kind a rig can run that has knobs: " + names);
+  }
   if (fs::path(o.out).extension() != ".toml") {
     fail("--out " + o.out + " is not allowed: the scenario file must end in .toml (its report and figure go beside it)");
   }
+  parse_seed(o.seed);
+  refuse_outputs_over_inputs(tune_outputs(o.out), {{o.plant, "--plant"}});
 }
 
 std::string first_design_text(const Scenario& s, const IdentifiedPlant& p, const TuneTarget& t) {
@@ -84,6 +135,7 @@ int tune(const TuneOptions& o) {
   const auto start = std::chrono::steady_clock::now();
   const std::atomic<bool>& stop = install_interrupt_handler();
   const IdentifiedPlant plant = read_identified_plant(o.plant);
+  check_gate(plant, o.force);
   Scenario base;
   try {
     base = builtin_scenario(o.base);
@@ -92,14 +144,22 @@ int tune(const TuneOptions& o) {
   }
   apply_overrides(base, o.sets);
   Scenario first = first_guess(base, plant, o.target);
+  select_controller(first, o.controller);  // the search tunes this kind's knobs (knobs.hpp)
+  const ControllerKind& kind = controller_kind(o.controller);
+  const std::string label(kind.label);
   first.description = "ehagp tune of " + o.plant + " at " + shortest_double(o.target.control_rate_hz) +
                       " Hz from " + o.base + " (docs/tune.md)";
+  validate_for_simulation(first);  // a plant or rate every run would fail on is a bad input, not a tuning result
+  if (!(first.simulation.duration_s > 0.0)) {
+    throw ConfigError("simulation.duration_s = " + shortest_double(first.simulation.duration_s) +
+                      " is not allowed for tune: it must be > 0 s (a run of no ticks measures nothing)");
+  }
 
   TuneSearch search;
   search.max_candidates = o.candidates;
   search.set.base_name = o.base;
   search.set.draws = o.draws;
-  search.set.seed = o.seed;
+  search.set.seed = parse_seed(o.seed);
   search.set.jobs = o.jobs;
   search.set.work_dir = fs::path(o.out).replace_extension("").string() + "_runs";
   warn_outside_envelope(first, std::cerr);  // the identified plant at the first guess's amplifier limit
@@ -111,7 +171,7 @@ int tune(const TuneOptions& o) {
     const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     std::cerr << "tune: candidate " << p.candidate << "/" << p.budget << ", " << fixed(elapsed, 0) << " s, best "
               << significant(p.best_mean_rms_m * 1e6, 4) << " um mean RMS over the draws, " << p.best_bad
-              << " diverged\n";
+              << " diverged or failed\n";
   };
   const TuneResult result = search_knobs(first, search, &stop, progress);
   if (result.interrupted || stop.load()) {
@@ -119,25 +179,38 @@ int tune(const TuneOptions& o) {
               << "are in " << search.set.work_dir << ": the same command resumes them)\n";
     return kExitInterrupted;
   }
+  const CandidateCost& best = result.trials[result.best_trial].cost;
+  if (best.runs.empty() || best.bad == best.runs.size()) {
+    std::cerr << "tune: no candidate completed a run (" << result.trials.size() << " candidates; the best: "
+              << best.runs.size() << " run(s), " << bad_runs_text(best) << "; the reasons are in " << best.folder
+              << "/runs.csv): nothing written\n";
+    return best.runs.empty() || best.failed == best.bad ? kExitFailure : kExitDiverged;
+  }
   Scenario tuned = apply_knobs(first, result.best);
   MismatchSet nominal = search.set;
   nominal.draws = 0;
-  const CandidateCost tuned_nominal = evaluate_candidate(tuned, "smc-gp", nominal, &stop);
-  const PlainGain plain =
-      choose_plain_kappa(tuned, search.set, kPlainTvGrowth * tuned_nominal.mean_tv_V, &stop);
-  if (plain.kappa > 0.0) tuned.controller.smc.kappa = plain.kappa;
+  const CandidateCost tuned_nominal = evaluate_candidate(tuned, o.controller, nominal, &stop);
+  // The GP's kind also fixes plain SMC's kappa (the same file runs --controller smc).
+  const bool with_plain = kind.compensator == CompensatorKind::kGp;
+  if (with_plain) {
+    const PlainGain plain = choose_plain_kappa(tuned, search.set, kPlainTvGrowth * tuned_nominal.mean_tv_V, &stop);
+    if (plain.kappa > 0.0) tuned.controller.smc.kappa = plain.kappa;
+  }
   TuneSummary summary;
   summary.command = o.command;
   summary.plant_path = o.plant;
   summary.control_rate_hz = o.target.control_rate_hz;
   summary.draws = o.draws;
   summary.first_design = first_design_text(first, plant, o.target);
-  summary.rows.push_back({"first guess, SMC+GP", evaluate_candidate(first, "smc-gp", nominal, &stop),
+  summary.controller = o.controller;
+  summary.rows.push_back({"first guess, " + label, evaluate_candidate(first, o.controller, nominal, &stop),
                           result.trials[0].cost});
-  summary.rows.push_back({"tuned, SMC+GP", tuned_nominal, result.trials[result.best_trial].cost});
-  summary.rows.push_back({"tuned, plain SMC (kappa " + shortest_double(tuned.controller.smc.kappa) + ")",
-                          evaluate_candidate(tuned, "smc", nominal, &stop),
-                          evaluate_candidate(tuned, "smc", search.set, &stop)});
+  summary.rows.push_back({"tuned, " + label, tuned_nominal, result.trials[result.best_trial].cost});
+  if (with_plain) {
+    summary.rows.push_back({"tuned, plain SMC (kappa " + shortest_double(tuned.controller.smc.kappa) + ")",
+                            evaluate_candidate(tuned, "smc", nominal, &stop),
+                            evaluate_candidate(tuned, "smc", search.set, &stop)});
+  }
   if (stop.load()) return kExitInterrupted;
   summary.search = result;
   summary.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -150,8 +223,7 @@ int tune(const TuneOptions& o) {
   std::cout << tune_table(summary.rows);
   std::printf("tune: %zu candidates, %.1f s; wrote %s (run it with `ehagp run --config %s`)\n", result.trials.size(),
               summary.wall_time_s, o.out.c_str(), o.out.c_str());
-  write_tune_report(o.out, summary);
-  return kExitOk;
+  return write_tune_report(o.out, summary) == FigureResult::kInterrupted ? kExitInterrupted : kExitOk;
 }
 
 }  // namespace
@@ -161,6 +233,9 @@ void add_tune_command(CLI::App& app, Action& action) {
   CLI::App* cmd = app.add_subcommand("tune", "design the controller for an identified plant, a rate and a sensor");
   cmd->add_option("--plant", opts->plant, "plant file written by `ehagp identify` ([plant] + [identified])")->required();
   cmd->add_option("--rate", opts->target.control_rate_hz, "control rate, Hz")->required();
+  cmd->add_option("--controller", opts->controller,
+                  "the kind to tune: the GP's or a servo loop (docs/baselines.md)")
+      ->capture_default_str();
   cmd->add_option("--sensor-quantization", opts->target.sensor.quantization_m, "position resolution of the sensor, m")
       ->capture_default_str();
   cmd->add_option("--sensor-noise", opts->target.sensor.noise_std_m, "std of the sensor's Gaussian noise, m")
@@ -175,7 +250,8 @@ void add_tune_command(CLI::App& app, Action& action) {
       ->capture_default_str();
   cmd->add_option("--candidates", opts->candidates, "evaluations of the search at most, the first guess included")
       ->capture_default_str();
-  cmd->add_option("--seed", opts->seed, "seed of the mismatch draws")->capture_default_str();
+  cmd->add_option("--seed", opts->seed, "seed of the mismatch draws, an integer in [0, 2^63 - 1]")->capture_default_str();
+  cmd->add_flag("--force", opts->force, "tune a plant file that fails identify's quality gate (docs/identify.md)");
   cmd->add_option("--jobs", opts->jobs, "parallel runs (0: one per core)")->capture_default_str();
   cmd->add_option("--out", opts->out, "scenario file to write (.toml); OUT_report.md, OUT_robustness.png beside it")
       ->required();
@@ -188,7 +264,7 @@ void add_tune_command(CLI::App& app, Action& action) {
     line += " --base " + opts->base;
     for (const std::string& s : opts->sets) line += " --set " + s;
     line += " --draws " + std::to_string(opts->draws) + " --candidates " + std::to_string(opts->candidates) +
-            " --seed " + std::to_string(opts->seed) + " --out " + opts->out;
+            " --seed " + opts->seed + " --out " + opts->out;
     opts->command = line;
     action = [opts] { return tune(*opts); };
   });

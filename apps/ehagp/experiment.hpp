@@ -7,11 +7,18 @@
 #include <string>
 #include <vector>
 
+#include "ehagp/io/file_roles.hpp"
 #include "ehagp/scenario/metrics.hpp"
 #include "ehagp/scenario/scenario.hpp"
 #include "figure_script.hpp"
 
 namespace ehagp::cli {
+
+// The files of a run folder DIR, as run_to_dir writes them (config.toml, log.schema.json, log.csv,
+// metrics.json), and those compare_to_dir writes into DIR (each controller's,
+// the figures), for refuse_outputs_over_inputs.
+std::vector<RolePath> run_folder_files(const std::string& dir);
+std::vector<RolePath> compare_folder_files(const std::string& dir);
 
 // Runs the scenario and writes DIR/config.toml, log.schema.json, log.csv and
 // metrics.json (which lists the --set overrides the scenario was made with).
@@ -25,13 +32,13 @@ struct CompareResult {
 
 // Runs the controllers (smc, smc-gp, smc-oracle, or only those named in
 // controllers when it is not empty) on the scenario into DIR/<controller>/,
-// then draws the figures into DIR when asked and possible. First removes what
+// then draws the figures into DIR when asked (PNG, and PDF too with kPngPdf) and possible. First removes what
 // an earlier compare left in DIR (every controller's log.csv and metrics.json,
 // the figures, stale *.partial files), so a failed or interrupted compare never
 // leaves a mix of new and old results. Throws ConfigError for a name in
 // controllers that is not a controller.
 CompareResult compare_to_dir(const Scenario& scenario, const std::string& dir, const std::atomic<bool>& stop,
-                             bool figures, std::ostream& log, const std::vector<std::string>& overrides = {},
+                             Figures figures, std::ostream& log, const std::vector<std::string>& overrides = {},
                              const std::vector<std::string>& controllers = {});
 
 // "warning: " + envelope_warning (scenario/envelope_check.hpp) on log, when the reference
@@ -40,17 +47,19 @@ void warn_outside_envelope(const Scenario& scenario, std::ostream& log);
 // "warning: <scenario> / <controller>: " + each line of run_warnings (scenario/run_status.hpp) on log.
 void warn_flagged_runs(const std::vector<Metrics>& runs, std::ostream& log);
 
-// A Markdown table of the main metrics, one row per run.
+// A Markdown table of the main metrics, one row per run; a diverged run's metric cells are "—" and its
+// status "diverged at t = ... s" (its metrics.json keeps the numbers up to the divergence).
 std::string metrics_table(const std::vector<Metrics>& runs);
 // What each column of metrics_table means, with its unit (from the metrics schema): a Markdown list.
 std::string metrics_table_legend();
 
 // Runs tools/plot_figures.py once on every compare folder of dirs (one Python
-// process for all of them; figure_script.hpp). Says on log how to get
-// matplotlib when it is missing (kSkipped).
-FigureResult draw_figures(const std::vector<std::string>& dirs, const std::atomic<bool>& stop, std::ostream& log);
+// process for all of them; figure_script.hpp), with --pdf for kPngPdf. Says on
+// log how to get matplotlib when it is missing (kSkipped).
+FigureResult draw_figures(const std::vector<std::string>& dirs, Figures formats, const std::atomic<bool>& stop,
+                          std::ostream& log);
 
-// The figures tools/plot_figures.py draws (each as .png and .pdf).
+// The figures tools/plot_figures.py draws (each as .png, and .pdf when asked).
 const std::vector<std::string>& figure_stems();
 
 // Removes DIR's regular files named *.partial (left by a killed run); returns how many.

@@ -7,7 +7,9 @@
 #include <string>
 #include <vector>
 
+#include "ehagp/io/file_roles.hpp"
 #include "ehagp/tune/search.hpp"
+#include "figure_script.hpp"
 
 namespace ehagp::cli {
 
@@ -23,16 +25,25 @@ struct TuneSummary {
   double control_rate_hz = 0.0;
   std::size_t draws = 0;
   double wall_time_s = 0.0;
-  std::vector<TuneRow> rows;  // first guess, tuned SMC+GP, tuned plain SMC
+  std::string controller;     // the kind tuned (controller.kind)
+  std::vector<TuneRow> rows;  // first guess, tuned kind (and for smc-gp, tuned plain SMC)
   std::string first_design;   // the first guess's rules and values, Markdown
   TuneResult search;
 };
 
-// The Markdown table of rows (RMS in um, TV in V, divergences).
+// "2 diverged" or "0 diverged, 3 failed to run" (a run that failed is not a divergence).
+std::string bad_runs_text(const CandidateCost& cost);
+
+// Every file tune writes for --out OUT: OUT, OUT_report.md, OUT_robustness.csv
+// and .png, the work folder OUT_runs (for refuse_outputs_over_inputs).
+std::vector<RolePath> tune_outputs(const std::string& out);
+
+// The Markdown table of rows (RMS in um, TV in V, divergences, and runs that failed to run).
 std::string tune_table(const std::vector<TuneRow>& rows);
 
 // Writes OUT_report.md, OUT_robustness.csv and (when it can) OUT_robustness.png,
 // OUT being `out` without its extension. Throws std::runtime_error on I/O failures.
-void write_tune_report(const std::string& out, const TuneSummary& summary);
+// Returns the figure's result: kInterrupted when Ctrl-C, SIGTERM or SIGHUP stopped it.
+FigureResult write_tune_report(const std::string& out, const TuneSummary& summary);
 
 }  // namespace ehagp::cli

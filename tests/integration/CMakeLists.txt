@@ -41,3 +41,6 @@ target_link_libraries(honest_status_test PRIVATE ehagp)
 ehagp_add_test(envelope_command_test envelope_command_test.cpp)
 add_dependencies(envelope_command_test ehagp_cli)
 target_link_libraries(envelope_command_test PRIVATE ehagp_sweep)
+# Issue 24: outputs over inputs by inode, identify's bounds and quality gate, tune's exits, plot, late refusals.
+ehagp_add_test(reliability24_test reliability24_test.cpp)
+add_dependencies(reliability24_test ehagp_cli)
