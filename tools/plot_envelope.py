@@ -10,11 +10,9 @@ diverged is a cross at the top of the axes; a flagged run (inaccurate, chatters,
 Right: the same error on the two smoothed steps. Exit status 2 for a missing or empty file; 3 without matplotlib.
 """
 import csv
+import os
 import pathlib
 import sys
-
-import figure_setup  # noqa: F401  (matplotlib with Agg, or exit 3)
-from figure_setup import np, plt, save
 
 COLORS = ["C3", "C0", "0.45", "C2", "C1", "C4", "C5"]
 
@@ -36,10 +34,13 @@ def main(argv):
     if not rows:
         print(f"plot_envelope.py: {path}: no runs", file=sys.stderr)
         return 2
+    from figure_setup import figure, np, save
+
     controllers = list(dict.fromkeys(r["controller"] for r in rows))
     cosines = [r for r in rows if r["kind"] == "cosine"]
     steps = [r for r in rows if r["kind"] == "step"]
-    fig, (ax, axs) = plt.subplots(1, 2, figsize=(7.0, 3.2), gridspec_kw={"width_ratios": [3, 1]})
+    fig = figure(7.0, 3.2, left=0.6, right=0.12, bottom=0.55, top=0.3, wspace=0.3)
+    ax, axs = fig.subplots(1, 2, gridspec_kw={"width_ratios": [3, 1]})
     freqs = np.array(sorted({number(r["frequency_hz"]) for r in cosines}))
     a_max = {number(r["frequency_hz"]): number(r["amplitude_max_m"]) for r in cosines}
     grid = np.geomspace(freqs.min() / 1.5, freqs.max() * 1.5, 100) if freqs.size else np.empty(0)
@@ -90,10 +91,11 @@ def main(argv):
     axs.set_xlim(-0.5, len(step_labels) - 0.5 + 0.1 * len(controllers))
     axs.set_title("smoothed steps")
     axs.grid(True, which="both", lw=0.3, alpha=0.5)
-    fig.tight_layout()
     save(fig, out)
     return 0
 
 
 if __name__ == "__main__":
-    sys.exit(main(sys.argv))
+    sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+    import figure_setup  # exits 3 without matplotlib (ehagp: "skipped")
+    figure_setup.run(main, sys.argv)
