@@ -39,7 +39,7 @@ function(ehagp_add_piece piece)
   ehagp_install_piece(${piece})
 endfunction()
 
-set(ehagp_pieces common plant integrate estimate gp control sim scenario io sweep tune rig ident)
+set(ehagp_pieces common plant integrate estimate gp control record sim scenario io sweep tune rig ident)
 foreach(piece ${ehagp_pieces})
   add_subdirectory(src/${piece})
 endforeach()

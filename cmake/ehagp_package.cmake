@@ -5,6 +5,7 @@
 #
 #   component   pieces                          external packages
 #   control     common plant estimate gp control  Eigen3
+#               record (tick record, log.csv writer)
 #               rig (the UDP rig link)          POSIX only
 #   sim         integrate sim                   SUNDIALS (cvode, nvecserial)
 #   scenario    scenario
@@ -23,7 +24,7 @@ set(ehagp_package_components control sim scenario io sweep ident ehagp)
 function(ehagp_component_of piece out)
   if(piece IN_LIST ehagp_package_components)
     set(${out} ${piece} PARENT_SCOPE)
-  elseif(piece MATCHES "^(common|plant|estimate|gp|rig)$")
+  elseif(piece MATCHES "^(common|plant|estimate|gp|record|rig)$")
     set(${out} control PARENT_SCOPE)
   elseif(piece STREQUAL "integrate")
     set(${out} sim PARENT_SCOPE)

@@ -6,8 +6,9 @@ target_compile_options(rig_minimal PRIVATE -Wall -Wextra -Wpedantic -Wshadow -Wc
 install(TARGETS rig_minimal RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 # rig_loop: the controller process of a rig over UDP (docs/rig.md): ehagp::control, the
-# rig link (ehagp::rig, POSIX only) and ehagp::io for the log.csv writer of `ehagp run`.
+# rig link and its protection (ehagp::rig, POSIX only) and ehagp::record for the log.csv
+# writer of `ehagp run`; no TOML, SUNDIALS, Ceres or CLI11 (CTest rig_loop_links_control_rig_record_only).
 add_executable(rig_loop rig_loop.cpp)
-target_link_libraries(rig_loop PRIVATE ehagp::control ehagp::rig ehagp::io)
+target_link_libraries(rig_loop PRIVATE ehagp::control ehagp::rig ehagp::record)
 target_compile_options(rig_loop PRIVATE -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
 install(TARGETS rig_loop RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -6,7 +6,7 @@
 #include "command.hpp"
 #include "ehagp/common/text.hpp"
 #include "ehagp/ident/excitation.hpp"
-#include "ehagp/io/atomic_file.hpp"
+#include "ehagp/record/atomic_file.hpp"
 
 namespace ehagp::cli {
 namespace {

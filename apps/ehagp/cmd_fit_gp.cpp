@@ -19,7 +19,7 @@
 #include "ehagp/control/gp_features.hpp"
 #include "ehagp/control/training_pair.hpp"
 #include "ehagp/gp/hyperparameter_fit.hpp"
-#include "ehagp/io/atomic_file.hpp"
+#include "ehagp/record/atomic_file.hpp"
 #include "ehagp/io/config_file.hpp"
 #include "ehagp/io/errors.hpp"
 #include "ehagp/io/log_table.hpp"

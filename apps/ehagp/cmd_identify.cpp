@@ -19,7 +19,7 @@
 #include "ehagp/ident/identified_model.hpp"
 #include "ehagp/ident/linear_estimate.hpp"
 #include "ehagp/ident/output_error_fit.hpp"
-#include "ehagp/io/atomic_file.hpp"
+#include "ehagp/record/atomic_file.hpp"
 #include "ehagp/io/log_table.hpp"
 #include "ehagp/scenario/scenario_fields.hpp"
 #include "figure_script.hpp"

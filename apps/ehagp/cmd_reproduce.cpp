@@ -8,7 +8,7 @@
 #include "command.hpp"
 #include "ehagp/common/markdown_cell.hpp"
 #include "ehagp/common/text.hpp"
-#include "ehagp/io/atomic_file.hpp"
+#include "ehagp/record/atomic_file.hpp"
 #include "ehagp/io/config_file.hpp"
 #include "ehagp/plant/eha_params.hpp"
 #include "experiment.hpp"

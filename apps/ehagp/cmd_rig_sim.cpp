@@ -3,7 +3,11 @@
 // clock_nanosleep(TIMER_ABSTIME), the sensor model on the position it sends at
 // the control rate, the newest received voltage held (zero-order hold, applied
 // at the next control tick), and a watchdog that puts the valve at 0 V after N
-// missed commands. Writes DIR/rig.csv: the true state and the u applied.
+// missed commands. Only the controller that said hello first, from its
+// address and port and with its session nonce, is listened to (session.hpp);
+// every command goes through the amplifier's limit (rig::Protection: +-u_max,
+// a non-finite command faults the valve to 0 V, latched). Writes DIR/rig.csv:
+// the true state and the u applied.
 
 #include <cmath>
 #include <filesystem>
@@ -11,9 +15,10 @@
 
 #include "command.hpp"
 #include "ehagp/common/text.hpp"
-#include "ehagp/io/atomic_file.hpp"
+#include "ehagp/record/atomic_file.hpp"
 #include "ehagp/io/errors.hpp"
 #include "ehagp/plant/eha_plant.hpp"
+#include "ehagp/rig/protection.hpp"
 #include "ehagp/rig/realtime.hpp"
 #include "ehagp/rig/session.hpp"
 #include "ehagp/rig/udp_socket.hpp"
@@ -29,12 +34,19 @@ using rig::Datagram;
 using rig::DatagramType;
 using rig::Received;
 
+// A sensor fault injected at fault_at_s (--sensor-fault): the controller's
+// protection must stop the session on it (docs/rig.md).
+enum class SensorFault : std::uint8_t { kNone, kNan, kStale };
+
 struct RigSimOptions {
   ScenarioOptions scenario;
   std::string listen;
   double duration_s = -1.0;  // < 0: the scenario's
   int watchdog = rig::kDefaultWatchdogPeriods;
   double wait_s = 30.0;
+  double u_max_V = 10.0;  // the amplifier's range
+  std::string sensor_fault = "none";
+  double fault_at_s = 1.0;
   std::string out = "out/rig-sim";
 };
 
@@ -44,12 +56,15 @@ struct Inbox {
   std::uint64_t newest_sequence = 0;  // of the newest command
   double u = 0.0;                     // its voltage
   bool stopped = false;               // the controller sent stop
-  std::uint64_t received = 0;         // commands, stale ones included
+  std::uint64_t received = 0;         // commands of the session, stale and future ones included
   std::uint64_t malformed = 0;
+  std::uint64_t foreign = 0;          // from another address or port, or without the session's nonce
   std::uint64_t stale = 0;            // commands older than the one held
+  std::uint64_t future = 0;           // commands for a sample not sent yet: never applied
 };
 
-void drain(const rig::UdpSocket& sock, Inbox& in) {
+// sent: how many samples have been sent (sequences 0 .. sent - 1).
+void drain(const rig::UdpSocket& sock, const rig::SessionBinding& session, std::uint64_t sent, Inbox& in) {
   for (;;) {
     const Received r = sock.receive_until(0);
     if (r.status == Received::Status::kMalformed) {
@@ -58,10 +73,23 @@ void drain(const rig::UdpSocket& sock, Inbox& in) {
     }
     if (r.status != Received::Status::kDatagram) return;
     const Datagram& d = r.datagram;
+    if (!session.accepts(r.from, d)) {
+      if (in.foreign++ == 0) {
+        std::cerr << "rig-sim: ignoring a datagram from outside the session (" << rig::endpoint_text(r.from) << ")\n";
+      }
+      continue;
+    }
     if (d.type == DatagramType::kStop) in.stopped = true;
     if (d.type != DatagramType::kCommand) continue;
     ++in.received;
-    if (in.have_command && d.sequence <= in.newest_sequence) {
+    if (d.sequence >= sent) {
+      ++in.future;
+      continue;
+    }
+    // One answer per sample, except that a second answer to the newest one may
+    // lower the valve to 0 V: the controller's end of session (0 V, then stop).
+    const bool to_zero = d.sequence == in.newest_sequence && d.value == 0.0;
+    if (in.have_command && d.sequence <= in.newest_sequence && !to_zero) {
       ++in.stale;
       continue;
     }
@@ -71,17 +99,26 @@ void drain(const rig::UdpSocket& sock, Inbox& in) {
   }
 }
 
-// Waits for the controller's hello; returns false on timeout or Ctrl-C.
-bool wait_for_hello(const rig::UdpSocket& sock, double wait_s, const std::atomic<bool>& stop, sockaddr_in& peer) {
+// Waits for a controller's hello with a session nonce; binds the session to
+// it. Returns false on timeout or Ctrl-C.
+bool wait_for_hello(const rig::UdpSocket& sock, double wait_s, const std::atomic<bool>& stop,
+                    rig::SessionBinding& session) {
   const std::int64_t deadline = rig::now_ns() + rig::seconds_to_ns(wait_s);
   while (!stop.load() && rig::now_ns() < deadline) {
     const Received r = sock.receive_until(deadline);
-    if (r.status == Received::Status::kDatagram && r.datagram.type == DatagramType::kHello) {
-      peer = r.from;
+    if (r.status == Received::Status::kDatagram && r.datagram.type == DatagramType::kHello && r.datagram.session != 0) {
+      session = rig::SessionBinding{r.from, r.datagram.session};
       return true;
     }
   }
   return false;
+}
+
+SensorFault sensor_fault(const std::string& name) {
+  if (name == "none") return SensorFault::kNone;
+  if (name == "nan") return SensorFault::kNan;
+  if (name == "stale") return SensorFault::kStale;
+  throw ConfigError("--sensor-fault = \"" + name + "\": allowed are none, nan, stale");
 }
 
 int rig_sim(const RigSimOptions& o) {
@@ -89,8 +126,15 @@ int rig_sim(const RigSimOptions& o) {
   if (o.duration_s >= 0.0) s.simulation.duration_s = o.duration_s;
   s.validate();
   if (o.watchdog < 1) throw ConfigError("--watchdog = " + std::to_string(o.watchdog) + ": it must be >= 1 (periods)");
-  if (!(o.wait_s > 0.0)) throw ConfigError("--wait must be > 0 s");
+  if (!(o.wait_s > 0.0 && o.wait_s <= rig::kMaxWaitS)) {
+    throw ConfigError("--wait = " + shortest_double(o.wait_s) + ": allowed is (0, 1e6] s");
+  }
+  if (!(o.fault_at_s >= 0.0 && std::isfinite(o.fault_at_s))) throw ConfigError("--fault-at must be a time >= 0 s");
+  const SensorFault fault = sensor_fault(o.sensor_fault);
   const sockaddr_in local = rig::parse_endpoint(o.listen, "--listen");
+  // The amplifier: +-u_max_V, within the scenario's controller.u_max_V when that is set.
+  const double u_max = s.controller.smc.u_max_V > 0.0 ? std::min(o.u_max_V, s.controller.smc.u_max_V) : o.u_max_V;
+  if (!(u_max > 0.0 && std::isfinite(u_max))) throw ConfigError("--u-max must be a finite voltage > 0 V");
 
   const EhaPlant plant(s.plant);
   PlantStepper stepper(plant, s.simulation);
@@ -104,16 +148,18 @@ int rig_sim(const RigSimOptions& o) {
   const rig::UdpSocket sock(local);
   std::cerr << "rig-sim: " << s.name << " on " << rig::endpoint_text(sock.local_address()) << ", plant "
             << s.simulation.sim_rate_hz << " Hz, sensor " << s.simulation.control_rate_hz << " Hz, watchdog "
-            << o.watchdog << " periods; waiting for a controller\n";
+            << o.watchdog << " periods, amplifier +-" << u_max << " V; waiting for a controller\n";
   std::filesystem::create_directories(o.out);
   AtomicFile log(o.out + "/rig.csv");  // removed again unless the session runs
   log.stream() << "t,x,xdot,xddot,y,u,missed,watchdog,late_us\n";
-  sockaddr_in peer{};
-  if (!wait_for_hello(sock, o.wait_s, stop, peer)) {
+  rig::SessionBinding session;
+  if (!wait_for_hello(sock, o.wait_s, stop, session)) {
     std::cerr << "rig-sim: no controller said hello within " << o.wait_s << " s\n";
     return stop.load() ? kExitInterrupted : rig::kExitPeerLost;
   }
+  const sockaddr_in peer = session.peer;
   std::cerr << "rig-sim: controller at " << rig::endpoint_text(peer) << "\n";
+  rig::Protection amplifier(rig::ProtectionParams::off(u_max), tc);
   if (const std::string why = rig::use_fifo_scheduler(50); !why.empty()) std::cerr << "rig-sim: warning: " << why << "\n";
 
   State x = State::Zero();
@@ -123,6 +169,8 @@ int rig_sim(const RigSimOptions& o) {
   std::uint64_t missed_total = 0;
   bool watchdog = false;
   int code = kExitOk;
+  double frozen_t = 0.0;  // the sample of a stale sensor
+  double frozen_y = 0.0;
   const std::int64_t tc_ns = rig::seconds_to_ns(tc);
   const std::int64_t h_ns = rig::seconds_to_ns(h);
   std::int64_t origin_ns = rig::now_ns() + tc_ns;
@@ -144,9 +192,10 @@ int rig_sim(const RigSimOptions& o) {
       code = kExitInterrupted;
       break;
     }
-    drain(sock, inbox);
+    drain(sock, session, k, inbox);
     if (inbox.stopped) {
-      std::cerr << "rig-sim: the controller ended the session at t = " << static_cast<double>(k) * tc << " s: valve at 0 V\n";
+      std::cerr << "rig-sim: the controller ended the session at t = " << static_cast<double>(k) * tc
+                << " s (its last command " << shortest_double(inbox.u) << " V): valve at 0 V\n";
       break;
     }
     // The command answering sample k-1 is due before tick k.
@@ -160,14 +209,30 @@ int rig_sim(const RigSimOptions& o) {
     }
     if (!watchdog && missed >= o.watchdog) {
       watchdog = true;
-      code = rig::kExitPeerLost;
+      amplifier.trip(rig::TripReason::kPeerLost, static_cast<double>(k) * tc, 0.0);
       std::cerr << "rig-sim: watchdog: no command for " << missed << " periods at t = " << static_cast<double>(k) * tc
                 << " s: valve at 0 V (latched until the session ends)\n";
     }
-    const double u = watchdog ? 0.0 : (inbox.have_command ? inbox.u : 0.0);
+    const bool was_tripped = amplifier.tripped();
+    const double u = amplifier.limit_command(inbox.have_command ? inbox.u : 0.0);  // 0 V once tripped
+    if (amplifier.tripped() && !was_tripped) {
+      std::cerr << "rig-sim: fault: " << amplifier.describe() << ": valve at 0 V (latched until the session ends)\n";
+    }
     const double t = static_cast<double>(k) * tc;
-    const double y = sensor.measure(x[0]);
-    sock.send_to(Datagram{DatagramType::kMeasurement, k, t, y}, peer);
+    double t_sent = t;
+    double y = sensor.measure(x[0]);
+    if (fault != SensorFault::kNone && t >= o.fault_at_s) {
+      if (fault == SensorFault::kNan) y = std::numeric_limits<double>::quiet_NaN();
+      if (fault == SensorFault::kStale) {
+        if (t - tc < o.fault_at_s) {
+          frozen_t = t;
+          frozen_y = y;
+        }
+        t_sent = frozen_t;
+        y = frozen_y;
+      }
+    }
+    sock.send_to(Datagram{DatagramType::kMeasurement, session.nonce, k, t_sent, y}, peer);
     log.stream() << shortest_double(t) << ',' << shortest_double(x[0]) << ',' << shortest_double(x[1]) << ','
                  << shortest_double(x[2]) << ',' << shortest_double(y) << ',' << shortest_double(u) << ',' << missed
                  << ',' << (watchdog ? 1 : 0) << ',' << shortest_double(static_cast<double>(late_ns) * 1e-3) << '\n';
@@ -183,11 +248,14 @@ int rig_sim(const RigSimOptions& o) {
       stepper.advance(x, t + j * h, h, u, diag);
     }
   }
-  sock.send_to(Datagram{DatagramType::kStop, k, static_cast<double>(k) * tc, 0.0}, peer);
+  sock.send_to(Datagram{DatagramType::kStop, session.nonce, k, static_cast<double>(k) * tc, 0.0}, peer);
   log.commit();
+  if (code == kExitOk && amplifier.tripped()) code = amplifier.exit_code();
   std::cerr << "rig-sim: " << rows << " measurements sent, " << inbox.received << " commands received, "
-            << missed_total << " missed their tick, " << inbox.stale << " stale, " << inbox.malformed << " malformed, "
-            << pauses << " pauses (late > half a period)" << (watchdog ? ", watchdog tripped" : "") << "; wrote " << o.out
+            << missed_total << " missed their tick, " << inbox.stale << " stale, " << inbox.future << " future, "
+            << inbox.malformed << " malformed, " << inbox.foreign << " foreign, " << amplifier.clamped()
+            << " clamped to +-" << u_max << " V, " << pauses << " pauses (late > half a period)"
+            << (watchdog ? ", watchdog tripped" : "") << "; tripped: " << amplifier.describe() << "; wrote " << o.out
             << "/rig.csv\n";
   return code;
 }
@@ -202,7 +270,13 @@ void add_rig_sim_command(CLI::App& app, Action& action) {
   cmd->add_option("--duration", opts->duration_s, "session length, s (default: the scenario's duration_s)");
   cmd->add_option("--watchdog", opts->watchdog, "missed commands in a row before the valve goes to 0 V")
       ->capture_default_str();
-  cmd->add_option("--wait", opts->wait_s, "how long to wait for the controller's hello, s")->capture_default_str();
+  cmd->add_option("--wait", opts->wait_s, "how long to wait for the controller's hello, s (0, 1e6]")->capture_default_str();
+  cmd->add_option("--u-max", opts->u_max_V, "the amplifier's range: commands are clamped to +-V (and to the "
+                                            "scenario's controller.u_max_V when set)")->capture_default_str();
+  cmd->add_option("--sensor-fault", opts->sensor_fault,
+                  "inject a sensor fault from --fault-at on: none, nan (y = NaN), stale (the sample frozen)")
+      ->capture_default_str();
+  cmd->add_option("--fault-at", opts->fault_at_s, "when the sensor fault starts, s")->capture_default_str();
   cmd->add_option("--out", opts->out, "output folder: DIR/rig.csv")->capture_default_str();
   cmd->callback([opts, &action] { action = [opts] { return rig_sim(*opts); }; });
 }

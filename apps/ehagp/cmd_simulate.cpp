@@ -7,7 +7,7 @@
 
 #include "command.hpp"
 #include "ehagp/common/text.hpp"
-#include "ehagp/io/atomic_file.hpp"
+#include "ehagp/record/atomic_file.hpp"
 #include "ehagp/io/errors.hpp"
 #include "ehagp/io/voltage_csv.hpp"
 #include "ehagp/plant/eha_plant.hpp"

@@ -10,7 +10,7 @@
 
 #include "command.hpp"
 #include "ehagp/common/text.hpp"
-#include "ehagp/io/atomic_file.hpp"
+#include "ehagp/record/atomic_file.hpp"
 #include "ehagp/io/errors.hpp"
 #include "ehagp/sweep/merge.hpp"
 #include "ehagp/sweep/sweep_runner.hpp"

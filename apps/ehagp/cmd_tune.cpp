@@ -12,7 +12,7 @@
 
 #include "command.hpp"
 #include "ehagp/common/text.hpp"
-#include "ehagp/io/atomic_file.hpp"
+#include "ehagp/record/atomic_file.hpp"
 #include "ehagp/io/config_file.hpp"
 #include "ehagp/scenario/rate_design.hpp"
 #include "ehagp/tune/first_guess.hpp"

@@ -6,7 +6,7 @@
 #include <sstream>
 
 #include "ehagp/common/text.hpp"
-#include "ehagp/io/atomic_file.hpp"
+#include "ehagp/record/atomic_file.hpp"
 #include "figure_script.hpp"
 #include "interrupt.hpp"
 

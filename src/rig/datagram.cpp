@@ -30,11 +30,11 @@ bool known_type(std::uint16_t t) noexcept {
 
 const char* decode_error_name(DecodeError e) noexcept {
   switch (e) {
-    case DecodeError::kSize: return "wrong size (a datagram is 32 bytes)";
+    case DecodeError::kSize: return "wrong size (a datagram is 40 bytes)";
     case DecodeError::kMagic: return "bad magic (not an ehagp rig datagram)";
-    case DecodeError::kVersion: return "unsupported protocol version (this build speaks version 1)";
+    case DecodeError::kVersion: return "unsupported protocol version (this build speaks version 2)";
     case DecodeError::kType: return "unknown datagram type (allowed: 1 hello, 2 measurement, 3 command, 4 stop)";
-    case DecodeError::kNonFinite: return "non-finite time or value";
+    case DecodeError::kNonFinite: return "non-finite time, or a non-finite value in a hello or a stop";
   }
   return "unknown error";
 }
@@ -44,9 +44,10 @@ DatagramBytes encode(const Datagram& d) noexcept {
   put<std::uint32_t>(out, 0, kDatagramMagic);
   put<std::uint16_t>(out, 4, kDatagramVersion);
   put<std::uint16_t>(out, 6, static_cast<std::uint16_t>(d.type));
-  put<std::uint64_t>(out, 8, d.sequence);
-  put<std::uint64_t>(out, 16, std::bit_cast<std::uint64_t>(d.time_s));
-  put<std::uint64_t>(out, 24, std::bit_cast<std::uint64_t>(d.value));
+  put<std::uint64_t>(out, 8, d.session);
+  put<std::uint64_t>(out, 16, d.sequence);
+  put<std::uint64_t>(out, 24, std::bit_cast<std::uint64_t>(d.time_s));
+  put<std::uint64_t>(out, 32, std::bit_cast<std::uint64_t>(d.value));
   return out;
 }
 
@@ -68,10 +69,13 @@ Decoded decode(std::span<const std::byte> bytes) noexcept {
   }
   Datagram d;
   d.type = static_cast<DatagramType>(type);
-  d.sequence = get<std::uint64_t>(bytes, 8);
-  d.time_s = std::bit_cast<double>(get<std::uint64_t>(bytes, 16));
-  d.value = std::bit_cast<double>(get<std::uint64_t>(bytes, 24));
-  if (!std::isfinite(d.time_s) || !std::isfinite(d.value)) {
+  d.session = get<std::uint64_t>(bytes, 8);
+  d.sequence = get<std::uint64_t>(bytes, 16);
+  d.time_s = std::bit_cast<double>(get<std::uint64_t>(bytes, 24));
+  d.value = std::bit_cast<double>(get<std::uint64_t>(bytes, 32));
+  // A non-finite y or u is the receiver's fault to act on (protection.hpp); a hello or a stop carries 0.
+  const bool value_may_be_non_finite = d.type == DatagramType::kMeasurement || d.type == DatagramType::kCommand;
+  if (!std::isfinite(d.time_s) || (!value_may_be_non_finite && !std::isfinite(d.value))) {
     r.error = DecodeError::kNonFinite;
     return r;
   }

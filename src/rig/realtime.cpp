@@ -4,6 +4,7 @@
 #include <sys/mman.h>
 #include <time.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstring>
@@ -28,7 +29,11 @@ void sleep_until_ns(std::int64_t t_ns) noexcept {
   clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &ts, nullptr);
 }
 
-std::int64_t seconds_to_ns(double s) noexcept { return static_cast<std::int64_t>(std::llround(s * 1e9)); }
+std::int64_t seconds_to_ns(double s) noexcept {
+  constexpr double kLimitS = 9.2e9;  // about 292 years: int64 nanoseconds hold 9.22e9 s
+  if (std::isnan(s)) return 0;
+  return static_cast<std::int64_t>(std::llround(std::clamp(s, -kLimitS, kLimitS) * 1e9));
+}
 
 std::string lock_memory() {
   if (mlockall(MCL_CURRENT | MCL_FUTURE) == 0) return {};

@@ -4,7 +4,7 @@
 #include <set>
 #include <stdexcept>
 
-#include "ehagp/io/atomic_file.hpp"
+#include "ehagp/record/atomic_file.hpp"
 #include "ehagp/io/run_output.hpp"
 #include "ehagp/scenario/run_scenario.hpp"
 #include "ehagp/sweep/csv.hpp"

@@ -5,7 +5,7 @@
 #include <sstream>
 
 #include "ehagp/common/text.hpp"
-#include "ehagp/io/atomic_file.hpp"
+#include "ehagp/record/atomic_file.hpp"
 #include "ehagp/io/config_file.hpp"
 #include "ehagp/sweep/run_plan.hpp"
 #include "ehagp/sweep/sweep_runner.hpp"

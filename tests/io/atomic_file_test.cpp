@@ -10,7 +10,7 @@
 #include <string>
 #include <unistd.h>
 
-#include "ehagp/io/atomic_file.hpp"
+#include "ehagp/record/atomic_file.hpp"
 
 namespace ehagp {
 namespace {

@@ -1,15 +1,30 @@
-# Tests of the rig piece (datagram, statistics) and the hardware-in-the-loop session.
-ehagp_add_test(rig_datagram_test datagram_test.cpp latency_stats_test.cpp)
+# Tests of the rig piece (datagram, protection, the controller's end of a session on
+# loopback, statistics) and the hardware-in-the-loop sessions.
+ehagp_add_test(rig_datagram_test datagram_test.cpp protection_test.cpp controller_link_test.cpp latency_stats_test.cpp)
 target_link_libraries(rig_datagram_test PRIVATE ehagp_rig)
 
 # Two real-time processes on loopback (about 14 s of wall time): run alone, so
 # the rest of the suite does not load the 2 cores while they keep their deadlines.
-# The controller process is examples/rig_loop.
+# The controller process is examples/rig_loop. rig_protection_test: each protection
+# tripping on rig-sim, the session binding, every exit path of rig_loop.
 if(EHAGP_BUILD_EXAMPLES)
-  add_executable(rig_hil_test hil_session_test.cpp)
-  target_link_libraries(rig_hil_test PRIVATE ehagp_rig ehagp_scenario GTest::gtest GTest::gtest_main)
-  target_compile_definitions(rig_hil_test PRIVATE
-    EHAGP_CLI_PATH="${CMAKE_BINARY_DIR}/bin/ehagp" EHAGP_RIG_LOOP_PATH="${CMAKE_BINARY_DIR}/bin/rig_loop")
-  add_dependencies(rig_hil_test ehagp_cli rig_loop)
-  gtest_discover_tests(rig_hil_test DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120 RUN_SERIAL TRUE)
+  foreach(name rig_hil_test rig_protection_test)
+    if(name STREQUAL "rig_hil_test")
+      set(source hil_session_test.cpp)
+    else()
+      set(source rig_protection_test.cpp)
+    endif()
+    add_executable(${name} ${source})
+    target_link_libraries(${name} PRIVATE ehagp_rig ehagp_scenario GTest::gtest GTest::gtest_main)
+    target_compile_definitions(${name} PRIVATE
+      EHAGP_CLI_PATH="${CMAKE_BINARY_DIR}/bin/ehagp" EHAGP_RIG_LOOP_PATH="${CMAKE_BINARY_DIR}/bin/rig_loop")
+    add_dependencies(${name} ehagp_cli rig_loop)
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120 RUN_SERIAL TRUE)
+  endforeach()
+
+  # Issue 23 item 4: the rig controller process links control + rig + record only.
+  add_test(NAME rig_loop_links_control_rig_record_only
+           COMMAND ${CMAKE_COMMAND} -DRIG_LOOP=$<TARGET_FILE:rig_loop>
+                   -DLINK_TXT=${CMAKE_BINARY_DIR}/examples/CMakeFiles/rig_loop.dir/link.txt
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/rig_loop_links.cmake)
 endif()

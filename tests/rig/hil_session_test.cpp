@@ -14,105 +14,33 @@
 // loop's timeout (200) are far above such stalls: the session test checks the
 // loop, the watchdog test below checks the watchdog.
 
-#include <fcntl.h>
-#include <signal.h>
-#include <spawn.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <filesystem>
-#include <fstream>
 #include <numbers>
-#include <sstream>
 #include <string>
 #include <thread>
 #include <vector>
 
 #include "ehagp/plant/eha_plant.hpp"
-#include "ehagp/rig/udp_socket.hpp"
 #include "ehagp/scenario/scenario.hpp"
 #include "ehagp/sim/plant_stepper.hpp"
 #include "ehagp/sim/sensor.hpp"
 #include "../integration/cli_process.hpp"  // test::wait_cli
-
-extern char** environ;
+#include "rig_process.hpp"
 
 namespace ehagp {
 namespace {
 
+using test::free_endpoint;
+using test::fresh_dir;
+using test::read_rig_log;
+using test::read_text;
+using test::RigLog;
+using test::spawn;
 namespace fs = std::filesystem;
-
-fs::path fresh_dir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("ehagp_hil_" + name + "_" + std::to_string(getpid()));
-  if (!::testing::Test::HasFailure()) fs::remove_all(dir);  // kept for a look when it failed
-  fs::create_directories(dir);
-  return dir;
-}
-
-// A port free on 127.0.0.1 now (the kernel's pick for port 0).
-std::string free_endpoint() {
-  sockaddr_in any{};
-  any.sin_family = AF_INET;
-  any.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-  const rig::UdpSocket probe(any);
-  return rig::endpoint_text(probe.local_address());
-}
-
-// Starts argv with stdout and stderr to files; no shell.
-pid_t spawn(const std::vector<std::string>& args, const fs::path& out, const fs::path& err) {
-  posix_spawn_file_actions_t fa;
-  posix_spawn_file_actions_init(&fa);
-  posix_spawn_file_actions_addopen(&fa, 1, out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_addopen(&fa, 2, err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  std::vector<char*> argv;
-  for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-  argv.push_back(nullptr);
-  pid_t pid = -1;
-  const int rc = posix_spawn(&pid, argv[0], &fa, nullptr, argv.data(), environ);
-  posix_spawn_file_actions_destroy(&fa);
-  EXPECT_EQ(rc, 0) << "cannot start " << args[0];
-  return rc == 0 ? pid : -1;
-}
-
-std::string read_text(const fs::path& p) {
-  std::ifstream f(p);
-  std::stringstream ss;
-  ss << f.rdbuf();
-  return ss.str();
-}
-
-// rig.csv as columns by header name.
-struct RigLog {
-  std::vector<double> t, x, u, missed, watchdog;
-};
-
-RigLog read_rig_log(const fs::path& p) {
-  std::ifstream f(p);
-  std::string line;
-  std::getline(f, line);
-  EXPECT_EQ(line, "t,x,xdot,xddot,y,u,missed,watchdog,late_us");
-  RigLog r;
-  while (std::getline(f, line)) {
-    std::vector<double> v;
-    std::stringstream ss(line);
-    std::string cell;
-    while (std::getline(ss, cell, ',')) v.push_back(std::stod(cell));
-    if (v.size() != 9) {
-      ADD_FAILURE() << "bad row: " << line;
-      continue;
-    }
-    r.t.push_back(v[0]);
-    r.x.push_back(v[1]);
-    r.u.push_back(v[5]);
-    r.missed.push_back(v[6]);
-    r.watchdog.push_back(v[7]);
-  }
-  return r;
-}
 
 // x_d of the cosine trajectory, written out from TrajectoryParams' comment.
 double cosine_reference(const TrajectoryParams& p, double t) {
@@ -130,7 +58,10 @@ double offline_rms_with_one_tick_delay(const Scenario& s) {
   const EhaPlant plant(s.plant);
   PlantStepper stepper(plant, s.simulation);
   PositionSensor sensor(s.sensor);
-  SmcController controller(s.controller, s.trajectory, s.simulation.control_period_s());
+  // rig_loop saturates at its protection's 10 V (and rig-sim's amplifier clamps there).
+  ControllerParams params = s.controller;
+  params.smc.u_max_V = 10.0;
+  SmcController controller(params, s.trajectory, s.simulation.control_period_s());
   const double tc = s.simulation.control_period_s();
   PlantDiagnostics diag;
   State x = State::Zero();
@@ -142,7 +73,7 @@ double offline_rms_with_one_tick_delay(const Scenario& s) {
     t.push_back(tk);
     pos.push_back(x[0]);
     const double u = controller.step(TickInput{tk, sensor.measure(x[0])}).u;
-    stepper.advance(x, tk, tc, u_held, diag);
+    stepper.advance(x, tk, tc, std::clamp(u_held, -10.0, 10.0), diag);
     u_held = u;
   }
   return rms_error(t, pos, s.trajectory);

@@ -1,20 +1,4 @@
 #pragma once
-// Errors the user must fix in what they gave the program (the CLI exits with 2).
-
-#include <stdexcept>
-
-namespace ehagp {
-
-// A scenario file or --set override that is malformed, unknown or out of range.
-class ConfigError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
-
-// An input data file (e.g. a voltage CSV) that is malformed.
-class InputError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
-
-}  // namespace ehagp
+// ConfigError and InputError live in common/errors.hpp (below every piece, so that
+// record/ can throw them); this header stays for the code that includes it from io.
+#include "ehagp/common/errors.hpp"

@@ -1,18 +1,24 @@
 #pragma once
 // The datagram of the hardware-in-the-loop link between a rig (or `ehagp
 // rig-sim`) and its controller (examples/rig_loop.cpp), docs/rig.md. One
-// fixed-size 32-byte datagram, every field little-endian whatever the host:
+// fixed-size 40-byte datagram, every field little-endian whatever the host:
 //
 //   offset size  field
 //        0    4  magic     0x50414845, the bytes "EHAP"
 //        4    2  version   kDatagramVersion; a receiver rejects any other
 //        6    2  type      DatagramType
-//        8    8  sequence  unsigned; the tick index k of the sample (a command
+//        8    8  session   the session's nonce: chosen by the controller in its
+//                          hello, echoed in every datagram of the session either
+//                          way (session.hpp); 0 is never a session
+//       16    8  sequence  unsigned; the tick index k of the sample (a command
 //                          carries the sequence of the measurement it answers)
-//       16    8  time_s    IEEE-754 binary64: the rig's time of sample k, s
-//       24    8  value     IEEE-754 binary64: y in m (measurement), u in V
+//       24    8  time_s    IEEE-754 binary64: the rig's time of sample k, s
+//       32    8  value     IEEE-754 binary64: y in m (measurement), u in V
 //                          (command), 0 (hello, stop)
 //
+// A non-finite value is passed on in a measurement or a command (the receiver
+// faults on it: a broken sensor, a broken controller, protection.hpp) and
+// rejected in a hello or a stop; a non-finite time is always rejected.
 // encode and decode allocate nothing and throw nothing.
 
 #include <array>
@@ -24,8 +30,8 @@
 namespace ehagp::rig {
 
 inline constexpr std::uint32_t kDatagramMagic = 0x50414845U;  // "EHAP" as little-endian bytes
-inline constexpr std::uint16_t kDatagramVersion = 1;
-inline constexpr std::size_t kDatagramSize = 32;
+inline constexpr std::uint16_t kDatagramVersion = 2;          // 2: the session nonce (issue 24 item 2)
+inline constexpr std::size_t kDatagramSize = 40;
 
 enum class DatagramType : std::uint16_t {
   kHello = 1,        // controller -> rig: start the session, send measurements to this address
@@ -36,6 +42,7 @@ enum class DatagramType : std::uint16_t {
 
 struct Datagram {
   DatagramType type = DatagramType::kMeasurement;
+  std::uint64_t session = 0;
   std::uint64_t sequence = 0;
   double time_s = 0.0;
   double value = 0.0;
@@ -55,7 +62,7 @@ struct Decoded {
 
 DatagramBytes encode(const Datagram& d) noexcept;
 // Checks, in order: exactly kDatagramSize bytes, magic, version, a known type,
-// finite time_s and value.
+// a finite time_s, and a finite value in a hello or a stop.
 Decoded decode(std::span<const std::byte> bytes) noexcept;
 
 }  // namespace ehagp::rig

@@ -13,6 +13,7 @@ std::int64_t now_ns() noexcept;
 // clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME) until t_ns; returns early on a
 // signal (so a loop sees Ctrl-C within a period).
 void sleep_until_ns(std::int64_t t_ns) noexcept;
+// Seconds to ns, saturated at +-9.2e9 s (no overflow for 1e300 or inf; NaN is 0).
 std::int64_t seconds_to_ns(double s) noexcept;
 
 // mlockall(MCL_CURRENT | MCL_FUTURE): "" on success, else why not.

@@ -1,4 +1,4 @@
-#include "ehagp/io/atomic_file.hpp"
+#include "ehagp/record/atomic_file.hpp"
 
 #include <cerrno>
 #include <cstdio>
@@ -6,7 +6,7 @@
 #include <filesystem>
 #include <stdexcept>
 
-#include "ehagp/io/errors.hpp"
+#include "ehagp/common/errors.hpp"
 
 namespace ehagp {
 namespace {
