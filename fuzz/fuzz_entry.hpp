@@ -22,7 +22,10 @@
 #include <string>
 #include <string_view>
 
+#include <algorithm>
+#include <optional>
 #include <set>
+#include <span>
 #include <vector>
 
 #include "ehagp/io/config_file.hpp"
@@ -31,6 +34,8 @@
 #include "ehagp/scenario/scenario.hpp"
 #include "ehagp/io/voltage_csv.hpp"
 #include "ehagp/plant/eha_plant.hpp"
+#include "ehagp/rig/datagram.hpp"
+#include "ehagp/rig/protection.hpp"
 #include "ehagp/sim/open_loop.hpp"
 #include "ehagp/sweep/run_plan.hpp"
 #include "ehagp/sweep/sweep_spec.hpp"
@@ -196,6 +201,47 @@ inline void fuzz_run_log(const std::uint8_t* data, std::size_t size) {
     return;
   } catch (...) {
     fuzz_failure("the run-log reader threw something that is not a std::exception");
+  }
+}
+
+// Bytes as rig datagrams (issue 24): the whole input decoded as one datagram,
+// then cut into 40-byte datagrams fed, in order, to both ends' parsers and the
+// hardware protection. An accepted datagram encodes back to the same bytes,
+// has a known type and a finite time (and a finite value in a hello or a
+// stop); a malformed one names its reason. Whatever arrives, the voltage the
+// protection lets out is finite, within u_max_V, and 0 V once it tripped.
+inline void fuzz_datagram(const std::uint8_t* data, std::size_t size) {
+  using namespace ehagp::rig;
+  const auto* bytes = reinterpret_cast<const std::byte*>(data);
+  const auto check = [](std::span<const std::byte> b) -> std::optional<Datagram> {
+    const Decoded r = decode(b);
+    if (!r.datagram) {
+      if (std::string_view(decode_error_name(r.error)).size() < 10) fuzz_failure("a decode error without a message");
+      if (b.size() != kDatagramSize && r.error != DecodeError::kSize) fuzz_failure("a wrong size not named as one");
+      return std::nullopt;
+    }
+    const Datagram& d = *r.datagram;
+    if (b.size() != kDatagramSize) fuzz_failure("a datagram of the wrong size was accepted");
+    const DatagramBytes again = encode(d);
+    if (!std::equal(again.begin(), again.end(), b.begin())) fuzz_failure("decode then encode changed the bytes");
+    if (!std::isfinite(d.time_s)) fuzz_failure("a non-finite time was accepted");
+    const bool carries_value = d.type == DatagramType::kMeasurement || d.type == DatagramType::kCommand;
+    if (!carries_value && !std::isfinite(d.value)) fuzz_failure("a hello or stop with a non-finite value");
+    return d;
+  };
+  check(std::span<const std::byte>(bytes, size));
+  Protection protection(ProtectionParams{}, 0.01);
+  const SessionBinding session{sockaddr_in{}, 1};
+  for (std::size_t at = 0; at + kDatagramSize <= size; at += kDatagramSize) {
+    const std::optional<Datagram> d = check(std::span<const std::byte>(bytes + at, kDatagramSize));
+    if (!d) continue;
+    if (session.accepts(sockaddr_in{}, *d) != (d->session == 1)) fuzz_failure("the session binding is wrong");
+    if (d->type == DatagramType::kMeasurement) protection.check_measurement(d->time_s, d->value);
+    if (d->type != DatagramType::kCommand) continue;
+    const bool was_tripped = protection.tripped();
+    const double u = protection.limit_command(d->value);
+    if (!std::isfinite(u) || std::abs(u) > protection.params().u_max_V) fuzz_failure("the protection let out a bad u");
+    if (was_tripped && u != 0.0) fuzz_failure("a tripped protection let out a non-zero u");
   }
 }
 

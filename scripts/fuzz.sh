@@ -17,7 +17,7 @@ cd "$(dirname "$0")/.."
 
 seconds="${FUZZ_SECONDS:-60}"
 build_dir="${FUZZ_BUILD_DIR:-build/fuzz}"
-targets="${FUZZ_TARGETS:-fuzz_config fuzz_voltage_csv fuzz_sweep_spec fuzz_run_log}"
+targets="${FUZZ_TARGETS:-fuzz_config fuzz_voltage_csv fuzz_sweep_spec fuzz_run_log fuzz_datagram}"
 flags=(-max_len=4096 -timeout=5 -rss_limit_mb=2048 -print_final_stats=1)
 
 mkdir -p "$(dirname "$build_dir")"

@@ -21,7 +21,7 @@ namespace {
 namespace fs = std::filesystem;
 
 struct FuzzInput {
-  std::string target;  // "config", "voltage_csv", "sweep_spec" or "run_log"
+  std::string target;  // "config", "voltage_csv", "sweep_spec", "run_log" or "datagram"
   fs::path path;
   std::string test_name;
 };
@@ -65,6 +65,8 @@ TEST_P(FuzzReplay, InputIsHandledCleanly) {
     EXPECT_NO_THROW(ehagp::fuzz::fuzz_sweep_spec(data, bytes.size()));
   } else if (input.target == "run_log") {
     EXPECT_NO_THROW(ehagp::fuzz::fuzz_run_log(data, bytes.size()));
+  } else if (input.target == "datagram") {
+    EXPECT_NO_THROW(ehagp::fuzz::fuzz_datagram(data, bytes.size()));
   } else {
     EXPECT_NO_THROW(ehagp::fuzz::fuzz_voltage_csv(data, bytes.size()));
   }
@@ -76,6 +78,7 @@ INSTANTIATE_TEST_SUITE_P(Config, FuzzReplay, ::testing::ValuesIn(inputs_of("conf
 INSTANTIATE_TEST_SUITE_P(VoltageCsv, FuzzReplay, ::testing::ValuesIn(inputs_of("voltage_csv")), input_name);
 INSTANTIATE_TEST_SUITE_P(SweepSpec, FuzzReplay, ::testing::ValuesIn(inputs_of("sweep_spec")), input_name);
 INSTANTIATE_TEST_SUITE_P(RunLog, FuzzReplay, ::testing::ValuesIn(inputs_of("run_log")), input_name);
+INSTANTIATE_TEST_SUITE_P(Datagram, FuzzReplay, ::testing::ValuesIn(inputs_of("datagram")), input_name);
 
 // The committed corpora must not silently vanish (a wrong EHAGP_SOURCE_DIR, a moved folder).
 TEST(FuzzCorpus, SeedCorporaArePresent) {
@@ -83,6 +86,7 @@ TEST(FuzzCorpus, SeedCorporaArePresent) {
   EXPECT_GE(inputs_of("voltage_csv").size(), 10U);
   EXPECT_GE(inputs_of("sweep_spec").size(), 10U);
   EXPECT_GE(inputs_of("run_log").size(), 10U);
+  EXPECT_GE(inputs_of("datagram").size(), 10U);
 }
 
 }  // namespace
