@@ -214,7 +214,10 @@ int rig_sim(const RigSimOptions& o) {
                 << " s: valve at 0 V (latched until the session ends)\n";
     }
     const bool was_tripped = amplifier.tripped();
-    const double u = amplifier.limit_command(inbox.have_command ? inbox.u : 0.0);  // 0 V once tripped
+    const double command = inbox.have_command ? inbox.u : 0.0;
+    // The amplifier sees no samples: name the tick's time in a non-finite command's fault.
+    if (!std::isfinite(command)) amplifier.trip(rig::TripReason::kNonFiniteCommand, static_cast<double>(k) * tc, command);
+    const double u = amplifier.limit_command(command);  // 0 V once tripped
     if (amplifier.tripped() && !was_tripped) {
       std::cerr << "rig-sim: fault: " << amplifier.describe() << ": valve at 0 V (latched until the session ends)\n";
     }

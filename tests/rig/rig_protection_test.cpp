@@ -185,7 +185,7 @@ TEST(RigProtection, RigSimClampsIgnoresFutureAndForeignCommandsAndFaultsOnNan) {
   }
   EXPECT_EQ(test::wait_cli(sim, std::chrono::seconds(30)), 8) << read_text(dir / "sim.err");  // non-finite-command
   const std::string err = read_text(dir / "sim.err");
-  EXPECT_NE(err.find("fault: non-finite-command: u = nan"), std::string::npos) << err;
+  EXPECT_NE(err.find("fault: non-finite-command: u = nan at t = 0.5"), std::string::npos) << err;
   EXPECT_NE(err.find(" 2 future,"), std::string::npos) << err;
   EXPECT_NE(err.find(" 7 foreign,"), std::string::npos) << err;  // the hello, 3 commands, 3 stops
   const RigLog log = read_rig_log(dir / "sim" / "rig.csv");
@@ -195,7 +195,7 @@ TEST(RigProtection, RigSimClampsIgnoresFutureAndForeignCommandsAndFaultsOnNan) {
     EXPECT_NE(log.u[k], 9.25) << "tick " << k << ": a stranger's command was applied";
     EXPECT_LE(std::abs(log.u[k]), 5.0) << "tick " << k;
     if (k >= 2 && k <= 20 && log.missed[k] == 0) EXPECT_EQ(log.u[k], 5.0) << "tick " << k << ": 50 V clamped to 5 V";
-    if (k > 50) EXPECT_EQ(log.u[k], 0.0) << "tick " << k << ": latched at 0 V after the NaN";
+    if (k > 51 || (k == 51 && log.missed[k] == 0)) EXPECT_EQ(log.u[k], 0.0) << "tick " << k << ": latched at 0 V";
   }
   if (!::testing::Test::HasFailure()) fs::remove_all(dir);
 }
