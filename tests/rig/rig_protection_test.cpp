@@ -138,14 +138,24 @@ TEST(RigProtection, TheSlewLimitBoundsEveryStepOfTheValveVoltage) {
   if (!::testing::Test::HasFailure()) fs::remove_all(s.dir);
 }
 
+// The amplifier's range: --u-max, or the scenario's controller.u_max_V when lower.
+struct Amplifier {
+  std::vector<std::string> args;
+  double clamp_V;
+};
+
+class RigSimAmplifier : public ::testing::TestWithParam<Amplifier> {};
+
 // The test plays the controller against rig-sim: clamped commands, future
 // sequences, a NaN, a stranger; rig-sim's own protection acts on each.
-TEST(RigProtection, RigSimClampsIgnoresFutureAndForeignCommandsAndFaultsOnNan) {
+TEST_P(RigSimAmplifier, ClampsIgnoresFutureAndForeignCommandsAndFaultsOnNan) {
+  const double clamp = GetParam().clamp_V;
   const fs::path dir = fresh_dir("rigsim");
   const std::string at = free_endpoint();
-  const pid_t sim = spawn({kCli, "rig-sim", "--listen", at, "--duration", "2", "--watchdog", "100", "--u-max", "5",
-                           "--out", (dir / "sim").string()},
-                          dir / "sim.out", dir / "sim.err");
+  std::vector<std::string> args{kCli, "rig-sim", "--listen", at, "--duration", "2", "--watchdog", "100", "--out",
+                                (dir / "sim").string()};
+  args.insert(args.end(), GetParam().args.begin(), GetParam().args.end());
+  const pid_t sim = spawn(args, dir / "sim.out", dir / "sim.err");
   sockaddr_in any{};
   any.sin_family = AF_INET;
   any.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
@@ -193,8 +203,8 @@ TEST(RigProtection, RigSimClampsIgnoresFutureAndForeignCommandsAndFaultsOnNan) {
   for (std::size_t k = 0; k < log.u.size(); ++k) {
     EXPECT_NE(log.u[k], 7.77) << "tick " << k << ": a future command was applied";
     EXPECT_NE(log.u[k], 9.25) << "tick " << k << ": a stranger's command was applied";
-    EXPECT_LE(std::abs(log.u[k]), 5.0) << "tick " << k;
-    if (k >= 2 && k <= 20 && log.missed[k] == 0) EXPECT_EQ(log.u[k], 5.0) << "tick " << k << ": 50 V clamped to 5 V";
+    EXPECT_LE(std::abs(log.u[k]), clamp) << "tick " << k;
+    if (k >= 2 && k <= 20 && log.missed[k] == 0) EXPECT_EQ(log.u[k], clamp) << "tick " << k << ": 50 V clamped";
     if (k > 51 || (k == 51 && log.missed[k] == 0)) EXPECT_EQ(log.u[k], 0.0) << "tick " << k << ": latched at 0 V";
   }
   if (!::testing::Test::HasFailure()) fs::remove_all(dir);
@@ -223,6 +233,10 @@ TEST_P(RigLoopSignal, EndsTheSessionWithZeroVoltsAndAFinishedLog) {
   EXPECT_NE(read_text(dir / "loop" / "latency.md").find("ended: interrupted"), std::string::npos);
   if (!::testing::Test::HasFailure()) fs::remove_all(dir);
 }
+
+INSTANTIATE_TEST_SUITE_P(RigProtection, RigSimAmplifier,
+                         ::testing::Values(Amplifier{{"--u-max", "5"}, 5.0},
+                                           Amplifier{{"--set", "controller.u_max_V=4"}, 4.0}));
 
 INSTANTIATE_TEST_SUITE_P(HupTermInt, RigLoopSignal, ::testing::Values(SIGHUP, SIGTERM, SIGINT));
 
