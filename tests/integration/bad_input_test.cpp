@@ -185,6 +185,10 @@ std::vector<BadInput> usage_rows() {
       {"rig_sim_host_name", "rig-sim --listen localhost:5600 --out out", 2, {"--listen", "localhost", "A.B.C.D:PORT"}},
       {"rig_sim_bad_port", "rig-sim --listen 127.0.0.1:70000 --out out", 2, {"70000", "1..65535"}},
       {"rig_sim_watchdog_zero", "rig-sim --listen 127.0.0.1:5600 --watchdog 0 --out out", 2, {"--watchdog", ">= 1"}},
+      {"rig_sim_u_max_zero", "rig-sim --listen 127.0.0.1:5600 --u-max 0 --out out", 2, {"--u-max", "> 0 V"}},
+      {"rig_sim_wait_overflow", "rig-sim --listen 127.0.0.1:5600 --wait 1e10 --out out", 2, {"--wait", "(0, 1e6] s"}},
+      {"rig_sim_sensor_fault_unknown", "rig-sim --listen 127.0.0.1:5600 --sensor-fault stuck --out out", 2,
+       {"--sensor-fault", "none, nan, stale"}},
       // Issue 16 (items 12, 13, 15, 19, 20).
       {"cli_config_directory", "run --config @ --out out", 2, {"is a directory"}},
       {"cli_spec_directory", "sweep @", 2, {"is a directory", "sweep spec"}},
