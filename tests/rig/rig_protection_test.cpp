@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -93,6 +94,22 @@ TEST(RigProtection, LeavingTheStrokeStopsTheSessionWithZeroVoltsWithinOnePeriod)
   ASSERT_LT(k, s.log.y.size()) << "the stroke was never left";
   EXPECT_GT(k, 50U);
   expect_zero_after(s.log, k);
+  if (!::testing::Test::HasFailure()) fs::remove_all(s.dir);
+}
+
+TEST(RigProtection, TheSoftStopHoldsThePistonInsideTheWindow) {
+  // The same reference against a 3 cm window whose last 2 cm ramp outward
+  // commands down: the piston stops short of the edge (the valve's dead zone
+  // closes it before 0 V), no trip, while the reference goes on to 7 cm.
+  const Session s = run_session("soft", 5, {}, {"--stroke", "0.03", "--soft-zone", "0.02"});
+  EXPECT_EQ(s.loop_code, 0) << s.loop_err;
+  EXPECT_EQ(s.sim_code, 0) << s.sim_err;
+  double y_max = 0.0;
+  for (const double y : s.log.y) y_max = std::max(y_max, std::abs(y));
+  EXPECT_LT(y_max, 0.03);
+  EXPECT_GT(y_max, 0.01) << "never reached the soft zone";
+  EXPECT_NE(s.latency.find("tripped: none"), std::string::npos) << s.latency;
+  EXPECT_EQ(s.latency.find("soft stop 0,"), std::string::npos) << s.latency;
   if (!::testing::Test::HasFailure()) fs::remove_all(s.dir);
 }
 
