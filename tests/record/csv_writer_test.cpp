@@ -70,7 +70,6 @@ TEST(LogCsvWriter, HeaderIsTheSchemasNamesAndRowsHaveOneCellEach) {
   TickRecord r;
   r.t = 0.01;
   r.control.u = 2.5;
-  r.control.label = std::numeric_limits<double>::quiet_NaN();
   r.flags = 9;
   {
     LogCsvWriter log(path.string());
