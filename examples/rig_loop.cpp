@@ -128,7 +128,7 @@ Options parse(int argc, char** argv) {
 // it saturates where the protection clamps, so it knows the u it applied.
 ehagp::ControllerParams controller_params(const std::string& name, double u_max_V) {
   ehagp::ControllerParams p;
-  if (name == "smc") p.compensator = ehagp::CompensatorKind::kNone;
+  p.kind = name;
   p.smc.u_max_V = u_max_V;
   return p;
 }

@@ -1,10 +1,11 @@
 #!/usr/bin/python3
 """The paper's Figures 2 and 3 from output folders of `ehagp compare`, all in one process.
 
-Usage: /usr/bin/python3 tools/plot_figures.py DIR... [--out OUTDIR] [--zoom T0]
+Usage: /usr/bin/python3 tools/plot_figures.py DIR... [--out OUTDIR] [--zoom T0] [--pdf]
 
-Each DIR holds <controller>/log.csv and <controller>/metrics.json for any of smc, smc-gp and smc-oracle. Writes into
-OUTDIR (default DIR; --out only with one DIR), each as .png and .pdf:
+Each DIR holds <controller>/log.csv and <controller>/metrics.json for any of the controller kinds (ehagp schema --json). Writes into
+OUTDIR (default DIR; --out only with one DIR), each as .png (and .pdf with --pdf, drawn by a forked second process
+in parallel):
   fig2a_tracking     true position x of each controller, and the reference xd on top (dashed), vs t
   fig2b_control      control voltage u of each controller vs t
   fig3a_error        tracking error e vs t, one panel per controller
@@ -20,15 +21,10 @@ import pathlib
 import sys
 
 import figure_setup  # noqa: I100  (first: exits 3 without matplotlib)
-from figure_setup import plt, save, set_ylim
+from figure_setup import figure, save, set_ylim
 import numpy as np
-from run_logs import LABELS, RunError, diverged, load_run, readable
+from run_logs import RunError, controller_kinds, diverged, kind_style, load_run, readable
 
-STYLES = {  # controller: line style; the oracle is a comparison bound, not in the paper
-    "smc": dict(color="C0", lw=1.0),
-    "smc-gp": dict(color="C3", lw=1.0),
-    "smc-oracle": dict(color="0.45", lw=0.9, ls="--"),
-}
 COLUMNS = ("t", "x", "xd", "u", "e", "d_true", "d_hat", "sigma_d")  # the log columns drawn (log.schema.json)
 REFERENCE = dict(color="k", lw=0.9, ls=(0, (4, 2)), zorder=5)  # dashed, on top of the runs that track it
 WIDTH = 3.5  # in, one paper column
@@ -39,10 +35,10 @@ VISIBLE = 0.01  # a band narrower than this share of its panel's height cannot b
 def load(folder):
     """Runs in a compare folder, in compare's order: dicts with name, label, style, log, metrics (run_logs)."""
     runs = []
-    for name in LABELS:
+    for name in controller_kinds():
         if (folder / name / "log.csv").is_file():
             run = load_run(folder / name, COLUMNS)
-            run["style"] = STYLES[name]
+            run["style"] = kind_style(name)
             runs.append(run)
     return runs
 
@@ -78,13 +74,11 @@ def legend_above(ax, ncol=2):
               handlelength=1.8, columnspacing=1.0)
 
 
-def save_both(fig, out, stem):
-    fig.tight_layout(pad=0.3)
-    save(fig, out / f"{stem}.png", out / f"{stem}.pdf")
 
 
-def fig2a_tracking(runs, out):
-    fig, ax = plt.subplots(figsize=(WIDTH, 2.5))
+def fig2a_tracking(runs, out, suffix):
+    fig = figure(WIDTH, 2.5, left=0.5, right=0.1, bottom=0.36, top=0.58)
+    ax = fig.subplots()
     ref = max(runs, key=lambda r: len(r["log"]["t"]))["log"]  # the longest log carries the whole reference
     for r in runs:
         ax.plot(r["log"]["t"], 1e3 * r["log"]["x"], label=r["label"], **r["style"])
@@ -94,11 +88,12 @@ def fig2a_tracking(runs, out):
     time_axis(ax, runs)
     ax.set_ylabel("x (mm)")
     legend_above(ax)
-    save_both(fig, out, "fig2a_tracking")
+    save(fig, out / f"fig2a_tracking{suffix}")
 
 
-def fig2b_control(runs, out):
-    fig, ax = plt.subplots(figsize=(WIDTH, 2.5))
+def fig2b_control(runs, out, suffix):
+    fig = figure(WIDTH, 2.5, left=0.55, right=0.1, bottom=0.36, top=0.58)
+    ax = fig.subplots()
     for r in runs:
         ax.plot(r["log"]["t"], r["log"]["u"], label=r["label"], **r["style"])
         mark_divergence(ax, r)
@@ -106,13 +101,15 @@ def fig2b_control(runs, out):
     time_axis(ax, runs)
     ax.set_ylabel("u (V)")
     legend_above(ax)
-    save_both(fig, out, "fig2b_control")
+    save(fig, out / f"fig2b_control{suffix}")
 
 
-def fig3a_error(runs, out):
+def fig3a_error(runs, out, suffix):
     """One panel per controller sharing t, each with its own y-scale: the errors differ by orders of magnitude.
     A diverged run's panel is scaled on its readable rows, with an inset of |e| over its whole duration."""
-    fig, axes = plt.subplots(len(runs), 1, figsize=(WIDTH, 0.5 + 1.35 * len(runs)), sharex=True, squeeze=False)
+    height = 0.5 + 1.35 * len(runs)
+    fig = figure(WIDTH, height, left=0.6, right=0.1, bottom=0.36, top=0.08, hspace=0.1)
+    axes = fig.subplots(len(runs), 1, sharex=True, squeeze=False)
     for ax, r in zip(axes[:, 0], runs):
         e = 1e3 * r["log"]["e"]
         ax.plot(r["log"]["t"], e, label=r["label"], **r["style"])
@@ -124,7 +121,7 @@ def fig3a_error(runs, out):
         ax.set_ylabel("e (mm)")
         ax.legend(loc="best")
     time_axis(axes[-1, 0], runs)
-    save_both(fig, out, "fig3a_error")
+    save(fig, out / f"fig3a_error{suffix}")
 
 
 def band_visible(ax, two_sigma):
@@ -133,14 +130,15 @@ def band_visible(ax, two_sigma):
     return two_sigma.size > 0 and 2.0 * np.median(two_sigma) >= VISIBLE * (hi - lo)
 
 
-def fig3b_disturbance(run, out, zoom_t0):
+def fig3b_disturbance(run, out, zoom_t0, suffix):
     """True d and d_hat over the run (top) and over a ZOOM_S window (middle, its interval shaded on top), with the
     2 sigma band where it can be seen; the estimation error d_hat - d against the band (bottom), where a band much
     narrower than d shows at all."""
     log = run["log"]
     t, d, d_hat, two_sigma = log["t"], log["d_true"], log["d_hat"], 2.0 * log["sigma_d"]
     t0 = min(zoom_t0, max(t[readable(run)][-1] - ZOOM_S, 0.0))  # a diverged run: the window ends before the blow-up
-    fig, (top, middle, bottom) = plt.subplots(3, 1, figsize=(WIDTH, 5.0))
+    fig = figure(WIDTH, 5.0, left=0.62, right=0.17, bottom=0.36, top=0.42, hspace=0.32)
+    top, middle, bottom = fig.subplots(3, 1)
     band_label = r"$\hat d \pm 2\sigma_d$"
     hidden = []
     for ax, shown in ((top, np.ones_like(t, dtype=bool)), (middle, (t >= t0) & (t <= t0 + ZOOM_S))):
@@ -179,28 +177,38 @@ def fig3b_disturbance(run, out, zoom_t0):
                     transform=bottom.transAxes, va="top", fontsize=7,
                     bbox=dict(facecolor="white", edgecolor="none", alpha=0.8, pad=1.0))
     bottom.set_xlabel("t (s)")
-    save_both(fig, out, "fig3b_disturbance")
+    save(fig, out / f"fig3b_disturbance{suffix}")
 
 
-def draw(folder, out, zoom):
-    """The figures of one compare folder into out; 2 when it holds no run."""
+def draw(folder, out, zoom, suffix, say):
+    """The figures of one compare folder into out as .png or .pdf (suffix); 2 when it holds no run. say(message)
+    reports what is missing."""
     runs = load(folder)
     if not runs:
-        print(f"plot_figures: no {{{','.join(LABELS)}}}/log.csv in {folder}", file=sys.stderr)
+        say(f"no {{{','.join(controller_kinds())}}}/log.csv in {folder}")
         return 2
     out.mkdir(parents=True, exist_ok=True)
-    fig2a_tracking(runs, out)
-    fig2b_control(runs, out)
-    fig3a_error(runs, out)
-    written = ["fig2a_tracking", "fig2b_control", "fig3a_error"]
-    gp = [r for r in runs if r["name"] == "smc-gp"]
+    fig2a_tracking(runs, out, suffix)
+    fig2b_control(runs, out, suffix)
+    fig3a_error(runs, out, suffix)
+    # Fig. 3b is the learned compensator's: the first run whose sigma_d is positive somewhere (a GP).
+    gp = [r for r in runs if np.nanmax(r["log"]["sigma_d"], initial=0.0) > 0.0]
     if gp:
-        fig3b_disturbance(gp[0], out, zoom)
-        written.append("fig3b_disturbance")
+        fig3b_disturbance(gp[0], out, zoom, suffix)
     else:
-        print(f"plot_figures: no smc-gp/log.csv in {folder}; fig3b_disturbance not drawn", file=sys.stderr)
-    print(f"plot_figures: wrote {', '.join(written)} (.png, .pdf) to {out}", file=sys.stderr)
+        say(f"no run with a GP (sigma_d > 0) in {folder}; fig3b_disturbance not drawn")
     return 0
+
+
+def draw_all(a, suffix, say):
+    status = 0
+    for folder in a.dirs:
+        try:
+            status = max(status, draw(folder, a.out or folder, a.zoom, suffix, say))
+        except RunError as e:
+            say(str(e))
+            status = 2
+    return status
 
 
 def main():
@@ -209,18 +217,20 @@ def main():
     p.add_argument("--out", type=pathlib.Path, help="folder for the figures (default: DIR; only with one DIR)")
     p.add_argument("--zoom", type=float, default=10.0, metavar="T0",
                    help=f"start of fig3b's {ZOOM_S:g} s window, s (default: 10)")
+    p.add_argument("--pdf", action="store_true", help="also write each figure as .pdf (drawn in a second process)")
     a = p.parse_args()
     if a.out and len(a.dirs) > 1:
         p.error("--out takes one DIR: each DIR's figures go into it")
-    status = 0
-    for folder in a.dirs:
-        try:
-            status = max(status, draw(folder, a.out or folder, a.zoom))
-        except RunError as e:
-            print(f"plot_figures: {e}", file=sys.stderr)
-            status = 2
-    return status
+
+    def say(message):
+        print(f"plot_figures: {message}", file=sys.stderr)
+
+    if not a.pdf:
+        return draw_all(a, ".png", say)
+    # The PDFs in a forked copy of this process (matplotlib already imported), in parallel with the PNGs; it
+    # reports nothing of its own: the PNGs' process says what is missing.
+    return figure_setup.in_parallel(lambda: draw_all(a, ".png", say), lambda: draw_all(a, ".pdf", lambda m: None))
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    figure_setup.run(main)
