@@ -9,8 +9,8 @@
 #   sim         integrate sim                   SUNDIALS (cvode, nvecserial)
 #   scenario    scenario
 #   io          io                              tomlplusplus
-#   sweep       sweep, tune (ehagp tune's search)
-#   ident       ident (identification)          Ceres
+#   sweep       sweep
+#   ident       ident (identification), tune (ehagp tune's search: its quality gate reads ident)  Ceres
 #   ehagp       ehagp (everything), cli (the ehagp program)
 
 include(CMakePackageConfigHelpers)
@@ -28,7 +28,7 @@ function(ehagp_component_of piece out)
   elseif(piece STREQUAL "integrate")
     set(${out} sim PARENT_SCOPE)
   elseif(piece STREQUAL "tune")
-    set(${out} sweep PARENT_SCOPE)
+    set(${out} ident PARENT_SCOPE)
   else()
     message(FATAL_ERROR "ehagp_component_of: piece '${piece}' is in no package component (cmake/ehagp_package.cmake)")
   endif()

@@ -224,7 +224,8 @@ class RunResult:
 
 def run(scenario: Scenario | str = "cobem2019-tuned", controller: str | None = None, **overrides) -> RunResult:
     """One closed-loop run (ehagp run): the scenario with `controller` (a kind of
-    controller_names(); None: the scenario's own) and optional overrides (gp__window=30).
+    controller_names(): smc, smc-gp, smc-oracle, p-ff, pid-ff; None: the scenario's own)
+    and optional overrides (gp__window=30).
 
     Returns a RunResult: .metrics as in metrics.json (errors in m, voltages in V,
     d in m/s^3, wall_time_s in s), and the log columns as NumPy arrays (one row per

@@ -1,7 +1,10 @@
 """SmcController stepped from Python against ehagp.simulate's plant gives the
 trajectory of ehagp.run: the closed loop closed in Python, tick by tick."""
 
+import math
+
 import numpy as np
+import pytest
 
 import ehagp
 
@@ -36,3 +39,23 @@ def test_step_output_and_reset():
     c.reset()
     assert c.gp_size == 0
     assert [c.step(0.01 * k, 0.0).u for k in range(5)] == first
+
+
+def test_any_kind_steps_alone_and_a_bad_sample_closes_the_valve():
+    """ehagp.Controller(s, kind=...) is the C++ make_controller: every rig kind steps; the oracle is refused;
+    a non-finite y gives u = 0 V with flag 32 (kFlagBadSample) for every kind, and the next sample goes on."""
+    s = ehagp.scenario("cobem2019-1khz-noisy")
+    kinds = [k["name"] for k in ehagp.controller_kinds()]
+    assert kinds == ehagp.controller_names()
+    for k in ehagp.controller_kinds():
+        if k["simulator_only"]:
+            with pytest.raises(ValueError, match="oracle"):
+                ehagp.Controller(s, kind=k["name"])
+            continue
+        c = ehagp.Controller(s, kind=k["name"])
+        assert math.isfinite(c.step(0.0, 0.0).u)
+        bad = c.step(0.001, float("nan"))
+        assert bad.u == 0.0 and bad.flags & 32
+        assert math.isfinite(c.step(0.002, 0.0).u)
+    smc = ehagp.SmcController(s)
+    assert smc.step(0.0, float("inf")).flags & 32
