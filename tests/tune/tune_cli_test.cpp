@@ -64,6 +64,26 @@ TEST(TuneCli, SameSeedSameBytesAndTheFileRuns) {
   fs::remove_all(root);
 }
 
+// Issue 21: a baseline is tuned by the same robust search (its own knobs), and the file runs it.
+TEST(TuneCli, ServoBaselineIsTunedByTheSameSearch) {
+  const fs::path root = scratch("tune_servo");
+  const CliResult t = tune_in(root, {"--controller", "pid-ff"});
+  ASSERT_EQ(t.code, 0) << t.err;
+  const std::string text = slurp(root / "work" / "tuned.toml");
+  EXPECT_NE(text.find("kind = \"pid-ff\""), std::string::npos) << text;
+  EXPECT_NE(t.out.find("tuned, PID+FF"), std::string::npos) << t.out;
+  EXPECT_EQ(t.out.find("plain SMC"), std::string::npos) << "plain SMC's kappa comes only with the GP's kind";
+  const std::string report = slurp(root / "work" / "tuned_report.md");
+  EXPECT_NE(report.find("| sensitivity |"), std::string::npos) << "the servo knobs are reported";
+  const CliResult run = run_cli({.args = {"run", "--config", "tuned.toml", "--out", "r"}, .cwd = root / "work"});
+  EXPECT_EQ(run.code, 0) << run.err;
+  EXPECT_NE(slurp(root / "work" / "r" / "metrics.json").find("\"controller\": \"pid-ff\""), std::string::npos);
+  const CliResult oracle = tune_in(root / "o", {"--controller", "smc-oracle"});
+  EXPECT_EQ(oracle.code, 2) << oracle.err;
+  EXPECT_NE(oracle.err.find("p-ff"), std::string::npos) << "names the kinds it can tune: " << oracle.err;
+  fs::remove_all(root);
+}
+
 // Issue 24 item 11: Ctrl-C while tune draws its figure ends it and exits 130 (it exited 0).
 TEST(TuneCli, CtrlCDuringTheFigureExits130) {
   const fs::path root = scratch("tune_sigint");
