@@ -20,7 +20,7 @@
 #include "ehagp/ident/linear_estimate.hpp"
 #include "ehagp/ident/output_error_fit.hpp"
 #include "ehagp/ident/quality_gate.hpp"
-#include "ehagp/io/atomic_file.hpp"
+#include "ehagp/record/atomic_file.hpp"
 #include "ehagp/io/file_roles.hpp"
 #include "ehagp/io/log_table.hpp"
 #include "ehagp/scenario/scenario_fields.hpp"
