@@ -17,7 +17,7 @@
 #include "ehagp/common/markdown_cell.hpp"
 #include "ehagp/common/text.hpp"
 #include "ehagp/control/controller_kinds.hpp"
-#include "ehagp/io/atomic_file.hpp"
+#include "ehagp/record/atomic_file.hpp"
 #include "ehagp/io/errors.hpp"
 #include "ehagp/scenario/envelope_check.hpp"
 #include "ehagp/scenario/envelope_grid.hpp"
