@@ -7,6 +7,7 @@
 
 #include "ehagp/common/field_error.hpp"
 #include "ehagp/common/validate.hpp"
+#include "ehagp/control/calibrated_gain.hpp"
 #include "ehagp/control/training_pair.hpp"
 
 namespace ehagp {
@@ -42,11 +43,19 @@ void SmcParams::validate() const {
   require_non_negative("controller.kappa", kappa);
   require_non_negative("controller.u_max_V", u_max_V);
   require_positive("controller.sliding_bandwidth_rad_s", sliding_bandwidth_rad_s);
+  require_non_negative("controller.deadzone_blend_m_s3", deadzone_blend_m_s3);
+  require_in_range("controller.coverage", coverage, 0.5, 0.9999);
+  require_positive("controller.conformal_step", conformal_step);
 }
 
 void ControllerParams::validate() const {
   smc.validate();
   nominal.validate("nominal");  // checked even when unused: a typo is reported, not kept
+  if (nominal_model && smc.feedforward == FeedforwardKind::kModelInverse) {
+    throw FieldError("controller.feedforward", "\"model-inverse\"", "\"none\" with controller.nominal_model = true",
+                     "controller.feedforward = \"model-inverse\" is not allowed with controller.nominal_model = true: "
+                     "both set f_hat from [nominal] (on the reference and on the estimates); choose one");
+  }
   differentiator.validate();
   if (differentiator.order < 2) {
     const std::string value = std::to_string(differentiator.order);
@@ -60,6 +69,11 @@ void ControllerParams::validate() const {
       throw FieldError("jerk_differentiator.order", value, ">= 3",
                        "jerk_differentiator.order = " + value + " is not allowed: a jerk estimate needs order >= 3");
     }
+  }
+  if (label == LabelSource::kFeedbackError && gp.prior_mean != GpPriorMean::kZero) {
+    throw FieldError("gp.prior_mean", "\"held-input\"", "\"zero\" with controller.label = \"feedback-error\"",
+                     "gp.prior_mean = \"held-input\" is not allowed with controller.label = \"feedback-error\": "
+                     "that label is already the correction beyond the model, so the prior mean must be \"zero\"");
   }
   if (gp.window < 1 || gp.window > kMaxGpWindow) {
     throw FieldError("gp.window", std::to_string(gp.window),
@@ -88,12 +102,17 @@ SmcController::SmcController(const ControllerParams& params, const TrajectoryPar
       trajectory_(trajectory),
       tc_(control_period_s),
       layer_time_s_(1.0 / params.smc.sliding_bandwidth_rad_s),
-      feature_map_(params.gp.features, params.gp.feature_scales) {
+      feature_map_(params.gp.features, params.gp.feature_scales),
+      conformal_(params.smc.coverage, params.smc.conformal_step,
+                 uniform_bound_scale(static_cast<double>(params.gp.window), 1.0 - params.smc.coverage)) {
   params_.validate();
   require_positive("control period", tc_);
   external_reference_ = trajectory.kind == TrajectoryKind::kExternal;
   b_hat_ = params_.smc.b_hat;
-  if (params_.nominal_model) {
+  if (params_.smc.feedforward == FeedforwardKind::kModelInverse) {
+    feedforward_.emplace(params_.nominal, params_.smc.deadzone_blend_m_s3);
+  }
+  if (params_.nominal_model || feedforward_) {
     const DerivedQuantities q = derived_quantities(params_.nominal);
     nominal_a_ = q.a;
     b_hat_ = 0.5 * (q.b_at_rest_left + q.b_at_rest_right);
@@ -124,7 +143,8 @@ void SmcController::reset() noexcept {
   if (jerk_differentiator_) jerk_differentiator_->reset();
   if (GpCompensator* c = gp_compensator()) c->gp().clear();
   has_previous_ = false;
-  t_prev_ = u_prev_ = f_hat_prev_ = xddot_prev_ = 0.0;
+  t_prev_ = u_prev_ = f_hat_prev_ = xddot_prev_ = d_hat_prev_ = sigma_prev_ = feedback_prev_ = 0.0;
+  conformal_.reset();
   ref_prev_ = ReferenceSample{};
 }
 
@@ -169,6 +189,7 @@ double SmcController::observed_jerk(double oracle_jerk, double dt) const noexcep
     case LabelSource::kEstimateDifference: return (differentiator_->estimate(2) - xddot_prev_) / dt;
     case LabelSource::kJerkDifferentiator: return jerk_differentiator_->estimate(3);
     case LabelSource::kOracle: return oracle_jerk;
+    case LabelSource::kFeedbackError: break;  // not a jerk: see step()
   }
   return 0.0;
 }
@@ -192,9 +213,16 @@ ReferenceSample SmcController::reference(const TickInput& in, double t, std::uin
   return ref_prev_;
 }
 
-double SmcController::f_hat(const std::array<double, 3>& x_hat) const noexcept {
+double SmcController::f_hat(const std::array<double, 3>& x_hat, const ReferenceSample& ref) const noexcept {
+  if (feedforward_) return feedforward_->drift(ref);  // -a^T x_d, eq. (1) on the reference
   if (!params_.nominal_model) return params_.smc.f_hat;
   return -(nominal_a_.a0 * x_hat[0] + nominal_a_.a1 * x_hat[1] + nominal_a_.a2 * x_hat[2]);  // -a^T x, eq. (1)
+}
+
+double SmcController::model_f_hat(double fh, double u, const ModelFeedforward::Gains& gains) const noexcept {
+  // With the dead-zone model the input term is B(u), not b_hat u: its excess joins f_hat so that
+  // d = jerk - f_hat - b_hat u (eq. 11) is the model's residual for the label, the oracle and d_true.
+  return feedforward_ ? fh + feedforward_->input_term(u, gains) - b_hat_ * u : fh;
 }
 
 ControlOutput SmcController::step(const TickInput& in) noexcept {
@@ -220,23 +248,27 @@ ControlOutput SmcController::step_with_oracle(const TickInput& in, double oracle
   const double e_dot = out.x_hat[1] - out.ref.velocity;
   const double e_ddot = out.x_hat[2] - out.ref.acceleration;
   out.s = e_ddot + 2.0 * p.lambda * e_dot + p.lambda * p.lambda * e;  // eq. (10)
-  const double fh = f_hat(out.x_hat);
+  const double fh = f_hat(out.x_hat, out.ref);
+  const ModelFeedforward::Gains gains = feedforward_ ? feedforward_->gains(out.ref) : ModelFeedforward::Gains{};
   out.f_hat = fh;
 
   // Line 16 of the previous tick: add the pair completed by this sample.
   if (has_previous_) {
-    out.label = observed_disturbance(observed_jerk(oracle_jerk, dt), f_hat_prev_, b_hat_, u_prev_);  // eq. (11)
+    out.label = params_.label == LabelSource::kFeedbackError
+                    ? d_hat_prev_ + feedback_prev_  // what the loop added beyond the model at k-1
+                    : observed_disturbance(observed_jerk(oracle_jerk, dt), f_hat_prev_, b_hat_, u_prev_);  // eq. (11)
     if (kind == CompensatorKind::kGp && std::isfinite(out.label) &&
         compensator_->learn({features_prev_.data(), feature_map_.dim()},
                             gp_target(out.label, u_prev_, held_input_prior ? b_hat_ : 0.0))) {
       out.flags |= kFlagGpRepair;
     }
+    conformal_.observe(out.label - d_hat_prev_, sigma_prev_);
   }
 
   // Lines 9-12: d_hat, sigma_d, delta, kappa.
   FeatureSignals sig{out.s, out.x_hat, u_prev_, out.ref};
   const std::span<const double> features = feature_map_(sig, features_now_);
-  const double oracle_d = oracle_jerk - fh - b_hat_ * u_prev_;
+  const double oracle_d = oracle_jerk - model_f_hat(fh, u_prev_, gains) - b_hat_ * u_prev_;
   if (kind == CompensatorKind::kOracle && !std::isfinite(oracle_d)) out.flags |= kFlagNoOracle;
   const DisturbanceEstimate est = compensator_->estimate(features, oracle_d);
   out.d_hat = std::isfinite(est.mean) ? est.mean : 0.0;
@@ -244,6 +276,8 @@ ControlOutput SmcController::step_with_oracle(const TickInput& in, double oracle
   out.sigma_d = std::isfinite(est.std) ? est.std : 0.0;
   if (kind == CompensatorKind::kNone) {
     out.kappa = p.kappa;
+  } else if (p.gain_rule == GainRule::kConformal) {
+    out.kappa = p.eta + conformal_.beta() * out.sigma_d;  // calibrated_gain.hpp
   } else {
     // The oracle goes through the same rule with sigma_d = 0, so only the estimate differs.
     const double delta = std::abs(out.d_hat) + 2.0 * out.sigma_d;  // line 11 (Consideration 2)
@@ -256,20 +290,24 @@ ControlOutput SmcController::step_with_oracle(const TickInput& in, double oracle
   }
 
   // Line 13, eq. (12).
-  double u = (-fh - out.d_hat + out.ref.jerk - 2.0 * p.lambda * e_ddot - p.lambda * p.lambda * e_dot -
-              out.kappa * sat(out.s / out.phi)) /
-             b_hat_;
+  const double feedback = 2.0 * p.lambda * e_ddot + p.lambda * p.lambda * e_dot + out.kappa * sat(out.s / out.phi);
+  const double w = -fh - out.d_hat + out.ref.jerk - feedback;
+  double u = feedforward_ ? feedforward_->inverse(w, gains) : w / b_hat_;
   if (p.u_max_V > 0.0 && std::abs(u) > p.u_max_V) {
     u = std::copysign(p.u_max_V, u);
     out.flags |= kFlagSaturated;
   }
   out.u = u;
+  out.f_hat = model_f_hat(fh, u, gains);
 
   has_previous_ = true;
   t_prev_ = time.t;
   ref_prev_ = out.ref;
   u_prev_ = u;
-  f_hat_prev_ = fh;
+  f_hat_prev_ = out.f_hat;
+  d_hat_prev_ = out.d_hat;
+  sigma_prev_ = out.sigma_d;
+  feedback_prev_ = feedback;
   xddot_prev_ = out.x_hat[2];
   features_prev_ = features_now_;
   return out;

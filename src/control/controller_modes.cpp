@@ -11,10 +11,11 @@ constexpr std::array<Named<CompensatorKind>, 3> kCompensatorNames{{
     {"oracle", CompensatorKind::kOracle},
 }};
 
-constexpr std::array<Named<LabelSource>, 3> kLabelNames{{
+constexpr std::array<Named<LabelSource>, 4> kLabelNames{{
     {"estimate-difference", LabelSource::kEstimateDifference},
     {"jerk-differentiator", LabelSource::kJerkDifferentiator},
     {"oracle", LabelSource::kOracle},
+    {"feedback-error", LabelSource::kFeedbackError},
 }};
 
 constexpr std::array<Named<BoundaryLayer>, 3> kBoundaryLayerNames{{
@@ -28,11 +29,23 @@ constexpr std::array<Named<GpPriorMean>, 2> kPriorMeanNames{{
     {"held-input", GpPriorMean::kHeldInput},
 }};
 
+constexpr std::array<Named<FeedforwardKind>, 2> kFeedforwardNames{{
+    {"none", FeedforwardKind::kNone},
+    {"model-inverse", FeedforwardKind::kModelInverse},
+}};
+
+constexpr std::array<Named<GainRule>, 2> kGainRuleNames{{
+    {"paper", GainRule::kPaper},
+    {"conformal", GainRule::kConformal},
+}};
+
 }  // namespace
 
 std::span<const Named<CompensatorKind>> mode_names(CompensatorKind) noexcept { return kCompensatorNames; }
 std::span<const Named<LabelSource>> mode_names(LabelSource) noexcept { return kLabelNames; }
 std::span<const Named<BoundaryLayer>> mode_names(BoundaryLayer) noexcept { return kBoundaryLayerNames; }
 std::span<const Named<GpPriorMean>> mode_names(GpPriorMean) noexcept { return kPriorMeanNames; }
+std::span<const Named<FeedforwardKind>> mode_names(FeedforwardKind) noexcept { return kFeedforwardNames; }
+std::span<const Named<GainRule>> mode_names(GainRule) noexcept { return kGainRuleNames; }
 
 }  // namespace ehagp

@@ -20,10 +20,12 @@
 #include <string>
 #include <vector>
 
+#include "ehagp/control/calibrated_gain.hpp"
 #include "ehagp/control/compensator.hpp"
 #include "ehagp/control/controller_modes.hpp"
 #include "ehagp/control/gp_features.hpp"
 #include "ehagp/control/gp_window.hpp"
+#include "ehagp/control/model_feedforward.hpp"
 #include "ehagp/control/smc_params.hpp"
 #include "ehagp/control/trajectory.hpp"
 #include "ehagp/estimate/differentiator.hpp"
@@ -172,7 +174,9 @@ class SmcController {
 
  private:
   double observed_jerk(double oracle_jerk, double dt) const noexcept;
-  double f_hat(const std::array<double, 3>& x_hat) const noexcept;
+  double f_hat(const std::array<double, 3>& x_hat, const ReferenceSample& ref) const noexcept;
+  // f_hat plus, with the model-inverse feed-forward, B(u) - b_hat u (see step()).
+  double model_f_hat(double fh, double u, const ModelFeedforward::Gains& gains) const noexcept;
   // The sample's time (a non-finite one is replaced by the expected t_prev + Tc) and the
   // period to integrate over (kJitterTolerance); sets kFlagJitter.
   struct TickTime {
@@ -193,6 +197,8 @@ class SmcController {
   std::unique_ptr<Differentiator> differentiator_;
   std::unique_ptr<Differentiator> jerk_differentiator_;
   std::unique_ptr<Compensator> compensator_;
+  std::optional<ModelFeedforward> feedforward_;  // controller.feedforward = model-inverse
+  ConformalGain conformal_;                      // controller.gain_rule = conformal
   bool external_reference_;
 
   // What the previous tick left for this one (the pair completed by this sample).
@@ -202,6 +208,9 @@ class SmcController {
   double u_prev_ = 0.0;
   double f_hat_prev_ = 0.0;
   double xddot_prev_ = 0.0;
+  double d_hat_prev_ = 0.0;  // the estimate and std the label of this tick is scored against (conformal rule)
+  double sigma_prev_ = 0.0;
+  double feedback_prev_ = 0.0;  // 2 lambda e'' + lambda^2 e' + kappa sat(s/phi) of eq. (12) at k-1
   std::array<double, kMaxGpFeatures> features_prev_{};
   std::array<double, kMaxGpFeatures> features_now_{};
 };

@@ -21,6 +21,9 @@ enum class LabelSource {
   kEstimateDifference,  // "estimate-difference": (x''_hat[k] - x''_hat[k-1]) / Tc - f_hat - b_hat u[k-1]
   kJerkDifferentiator,  // "jerk-differentiator": a third-order differentiator's jerk - f_hat - b_hat u[k-1]
   kOracle,              // "oracle": the simulator's true jerk (comparison only)
+  // "feedback-error": d_hat[k-1] + the feedback part of eq. (12) at k-1, the correction the loop applied
+  // beyond the model (feedback-error learning, Kawato et al. 1987; docs/envelope.md)
+  kFeedbackError,
 };
 std::span<const Named<LabelSource>> mode_names(LabelSource) noexcept;
 
@@ -39,5 +42,19 @@ enum class GpPriorMean {
   kHeldInput,  // "held-input": mu = -b_hat u[k-1], so the GP learns jerk - f_hat
 };
 std::span<const Named<GpPriorMean>> mode_names(GpPriorMean) noexcept;
+
+// controller.feedforward: where eq. (12)'s model terms are evaluated (docs/envelope.md).
+enum class FeedforwardKind {
+  kNone,          // "none": f_hat and b_hat as given (or nominal_model's f_hat on the estimates): the paper
+  kModelInverse,  // "model-inverse": f_hat = -a^T x_d from [nominal] on the reference, u = B^-1(w) through its dead zone
+};
+std::span<const Named<FeedforwardKind>> mode_names(FeedforwardKind) noexcept;
+
+// controller.gain_rule: the switching gain kappa of eq. (12) with a compensator.
+enum class GainRule {
+  kPaper,      // "paper": kappa = eta + 2 |d_hat| + 2 sigma (Algorithm 1 lines 11-12)
+  kConformal,  // "conformal": kappa = eta + beta sigma, beta calibrated online on the residual (calibrated_gain.hpp)
+};
+std::span<const Named<GainRule>> mode_names(GainRule) noexcept;
 
 }  // namespace ehagp

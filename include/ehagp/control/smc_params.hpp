@@ -23,6 +23,15 @@ struct SmcParams {
   BoundaryLayer boundary_layer = BoundaryLayer::kSampled;
   double sliding_bandwidth_rad_s = 100.0;  // omega_s of kBandwidth, rad/s, > 0
   double u_max_V = 0.0;      // saturation |u| <= u_max_V; 0 = off (the paper)
+  // kNone: eq. (12) as printed. kModelInverse: f_hat = -a^T x_d of [nominal] on the reference
+  // and u = B^-1(w) through the nominal dead zone (model_feedforward.hpp, docs/envelope.md).
+  FeedforwardKind feedforward = FeedforwardKind::kNone;
+  double deadzone_blend_m_s3 = 0.0;  // w_0 of the continuous dead-zone inverse, m/s^3, >= 0 (0 = exact)
+  // kPaper: kappa = eta + 2|d_hat| + 2 sigma. kConformal: kappa = eta + beta sigma, beta calibrated
+  // online to the coverage below (calibrated_gain.hpp).
+  GainRule gain_rule = GainRule::kPaper;
+  double coverage = 0.95;        // 1 - alpha of the conformal rule, in [0.5, 0.9999]
+  double conformal_step = 0.01;  // gamma of the conformal rule, > 0
 
   // Throws std::invalid_argument naming the field, its value and what is allowed.
   void validate() const;

@@ -88,7 +88,8 @@ void visit_scenario_fields(Scenario& s, Visitor&& v) {
   ControllerParams& c = s.controller;
   SmcParams& smc = c.smc;
   v("controller", "compensator", c.compensator, "none (plain SMC) | gp (the paper) | oracle (true d, comparison only)");
-  v("controller", "label", c.label, "GP label: estimate-difference | jerk-differentiator | oracle");
+  v("controller", "label", c.label, "GP label: estimate-difference | jerk-differentiator | oracle | feedback-error (d_hat + the law's feedback, "
+    "with gp.prior_mean = zero)");
   v("controller", "lambda", smc.lambda, "lambda of eq. (10), 1/s, > 0");
   v("controller", "phi", smc.phi, "boundary layer of sat(s/phi), m/s^2, > 0");
   v("controller", "eta", smc.eta, "eta of Algorithm 1, m/s^3, >= 0");
@@ -100,6 +101,14 @@ void visit_scenario_fields(Scenario& s, Visitor&& v) {
   v("controller", "sliding_bandwidth_rad_s", smc.sliding_bandwidth_rad_s,
     "omega_s of the bandwidth boundary layer (largest kappa/phi), rad/s, > 0");
   v("controller", "u_max_V", smc.u_max_V, "saturation of u, V, >= 0 (0 = off)");
+  v("controller", "feedforward", smc.feedforward,
+    "none (the paper) | model-inverse: f_hat = -a^T x_d from [nominal] on the reference, u through its dead-zone inverse");
+  v("controller", "deadzone_blend_m_s3", smc.deadzone_blend_m_s3,
+    "w_0: the dead-zone inverse blends linearly for |w| < w_0, m/s^3, >= 0 (0 = exact; model-inverse)");
+  v("controller", "gain_rule", smc.gain_rule,
+    "paper: kappa = eta + 2|d_hat| + 2 sigma | conformal: kappa = eta + beta sigma, beta calibrated online");
+  v("controller", "coverage", smc.coverage, "target share of |d - d_hat| <= beta sigma, in [0.5, 0.9999] (conformal)");
+  v("controller", "conformal_step", smc.conformal_step, "gamma, beta's step per tick, > 0 (conformal)");
   v("controller", "nominal_model", c.nominal_model,
     "true: f_hat = -a^T x_hat and b_hat from [nominal] (replace f_hat, b_hat); the GP learns the residual");
   visit_plant_fields("nominal", c.nominal, v);

@@ -1,0 +1,48 @@
+#include "ehagp/control/model_feedforward.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace ehagp {
+
+ModelFeedforward::ModelFeedforward(const EhaParams& nominal, double blend_width_m_s3)
+    : a_(linear_coefficients(nominal)),
+      flow_gain_(flow_gain(nominal)),
+      k_left_(nominal.valve_gain_left_m_V),
+      k_right_(nominal.valve_gain_right_m_V),
+      delta_left_(nominal.deadzone_left_V),
+      delta_right_(nominal.deadzone_right_V),
+      supply_(nominal.supply_pressure_Pa / nominal.fluid_density_kg_m3),
+      mass_(nominal.load_mass_kg / (nominal.piston_area_m2 * nominal.fluid_density_kg_m3)),
+      damping_(nominal.load_damping_Ns_m / (nominal.piston_area_m2 * nominal.fluid_density_kg_m3)),
+      stiffness_(nominal.load_stiffness_N_m / (nominal.piston_area_m2 * nominal.fluid_density_kg_m3)),
+      blend_(blend_width_m_s3) {}
+
+ModelFeedforward::Gains ModelFeedforward::gains(const ReferenceSample& ref) const noexcept {
+  // PL / rho at the reference; eq. (3)'s bracket for each sign of the spool, clamped at 0 as the plant does.
+  const double load = mass_ * ref.acceleration + damping_ * ref.velocity + stiffness_ * ref.position;
+  return {flow_gain_ * k_left_ * std::sqrt(std::max(supply_ + load, 0.0)),
+          flow_gain_ * k_right_ * std::sqrt(std::max(supply_ - load, 0.0))};
+}
+
+double ModelFeedforward::drift(const ReferenceSample& ref) const noexcept {
+  return -(a_.a0 * ref.position + a_.a1 * ref.velocity + a_.a2 * ref.acceleration);  // -a^T x_d, eq. (1)
+}
+
+double ModelFeedforward::input_term(double u, const Gains& g) const noexcept {
+  if (u >= delta_right_) return g.right * (u - delta_right_);
+  if (u <= delta_left_) return g.left * (u - delta_left_);
+  return 0.0;
+}
+
+double ModelFeedforward::inverse(double w, const Gains& g) const noexcept {
+  if (w >= blend_ && g.right > 0.0) return delta_right_ + w / g.right;
+  if (w <= -blend_ && g.left > 0.0) return delta_left_ + w / g.left;
+  if (blend_ <= 0.0) return 0.5 * (delta_left_ + delta_right_);  // w = 0 exactly (or no gain left)
+  // Linear between the two edges of the blend: continuous, monotone in w.
+  const double lo = g.left > 0.0 ? delta_left_ - blend_ / g.left : delta_left_;
+  const double hi = g.right > 0.0 ? delta_right_ + blend_ / g.right : delta_right_;
+  return lo + (hi - lo) * (w + blend_) / (2.0 * blend_);
+}
+
+}  // namespace ehagp
