@@ -103,4 +103,20 @@ Scenario rate_aware_scenario(const Scenario& base, const std::string& name, doub
   return s;
 }
 
+Scenario envelope_scenario(const Scenario& base, const std::string& name, double control_rate_hz,
+                           const SensorParams& sensor) {
+  Scenario s = rate_aware_scenario(base, name, control_rate_hz, sensor);
+  const double omega_h = std::sqrt(derived_quantities(s.controller.nominal).a.a1);
+  ControllerParams& c = s.controller;
+  c.smc.u_max_V = kEnvelopeAmplifierV;
+  c.smc.feedforward = FeedforwardKind::kModelInverse;
+  c.nominal_model = false;
+  c.label = LabelSource::kFeedbackError;
+  c.gp.prior_mean = GpPriorMean::kZero;
+  c.smc.lambda = kEnvelopeLambdaPerOmegaH * omega_h;
+  c.differentiator.high_gain_bandwidth_rad_s = kEnvelopeObserverPerOmegaH * omega_h;
+  c.smc.sliding_bandwidth_rad_s = kEnvelopeSlidingPerOmegaH * omega_h;
+  return s;
+}
+
 }  // namespace ehagp

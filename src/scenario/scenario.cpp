@@ -132,6 +132,26 @@ Scenario rate_scenario(const RateScenario& r) {
   return s;
 }
 
+// The envelope design (docs/envelope.md) at each rate, realistic sensor, +-10 V.
+constexpr RateScenario kEnvelopeScenarios[] = {
+    {"cobem2019-100hz-envelope", 100.0, true},
+    {"cobem2019-500hz-envelope", 500.0, true},
+    {"cobem2019-1khz-envelope", 1000.0, true},
+};
+
+Scenario envelope_rate_scenario(const RateScenario& r) {
+  Scenario s = envelope_scenario(tuned_scenario(), r.name, r.control_rate_hz, realistic_sensor());
+  std::ostringstream os;
+  os << "The envelope design at " << r.control_rate_hz
+     << " Hz with 2 um quantization and 1 um noise on a +-10 V amplifier (docs/envelope.md): model-inverse "
+        "feed-forward of the reference from [nominal] with its dead-zone inverse, the SMC as feedback (lambda = "
+     << s.controller.smc.lambda << " 1/s, observer " << s.controller.differentiator.high_gain_bandwidth_rad_s
+     << " rad/s, sliding bandwidth " << s.controller.smc.sliding_bandwidth_rad_s
+     << " rad/s), the GP on s learning the feedback-error label.";
+  s.description = os.str();
+  return s;
+}
+
 }  // namespace
 
 void Scenario::validate() const {
@@ -155,6 +175,7 @@ std::vector<std::string> builtin_scenario_names() {
   std::vector<std::string> names{"cobem2019",          "cobem2019-tuned", "cobem2019-noise",
                                  "cobem2019-mismatch", "cobem2019-step",  "cobem2019-chirp"};
   for (const RateScenario& r : kRateScenarios) names.emplace_back(r.name);
+  for (const RateScenario& r : kEnvelopeScenarios) names.emplace_back(r.name);
   return names;
 }
 
@@ -167,6 +188,9 @@ Scenario builtin_scenario(const std::string& name) {
   if (name == "cobem2019-chirp") return chirp_scenario();
   for (const RateScenario& r : kRateScenarios) {
     if (name == r.name) return rate_scenario(r);
+  }
+  for (const RateScenario& r : kEnvelopeScenarios) {
+    if (name == r.name) return envelope_rate_scenario(r);
   }
   std::string list;
   for (const auto& n : builtin_scenario_names()) list += (list.empty() ? "" : ", ") + n;
