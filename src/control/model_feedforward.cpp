@@ -36,9 +36,13 @@ double ModelFeedforward::input_term(double u, const Gains& g) const noexcept {
 }
 
 double ModelFeedforward::inverse(double w, const Gains& g) const noexcept {
+  if (blend_ <= 0.0) {  // the exact inverse; w = 0 (or no gain left) closes the spool in the dead zone's middle
+    if (w > 0.0 && g.right > 0.0) return delta_right_ + w / g.right;
+    if (w < 0.0 && g.left > 0.0) return delta_left_ + w / g.left;
+    return 0.5 * (delta_left_ + delta_right_);
+  }
   if (w >= blend_ && g.right > 0.0) return delta_right_ + w / g.right;
   if (w <= -blend_ && g.left > 0.0) return delta_left_ + w / g.left;
-  if (blend_ <= 0.0) return 0.5 * (delta_left_ + delta_right_);  // w = 0 exactly (or no gain left)
   // Linear between the two edges of the blend: continuous, monotone in w.
   const double lo = g.left > 0.0 ? delta_left_ - blend_ / g.left : delta_left_;
   const double hi = g.right > 0.0 ? delta_right_ + blend_ / g.right : delta_right_;

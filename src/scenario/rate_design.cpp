@@ -1,5 +1,6 @@
 #include "ehagp/scenario/rate_design.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
@@ -107,14 +108,15 @@ Scenario envelope_scenario(const Scenario& base, const std::string& name, double
                            const SensorParams& sensor) {
   Scenario s = rate_aware_scenario(base, name, control_rate_hz, sensor);
   const double omega_h = std::sqrt(derived_quantities(s.controller.nominal).a.a1);
+  const double r = std::min(1.0, control_rate_hz / kEnvelopeReferenceRateHz);
   ControllerParams& c = s.controller;
   c.smc.u_max_V = kEnvelopeAmplifierV;
   c.smc.feedforward = FeedforwardKind::kModelInverse;
   c.nominal_model = false;
   c.label = LabelSource::kFeedbackError;
   c.gp.prior_mean = GpPriorMean::kZero;
-  c.smc.lambda = kEnvelopeLambdaPerOmegaH * omega_h;
-  c.differentiator.high_gain_bandwidth_rad_s = kEnvelopeObserverPerOmegaH * omega_h;
+  c.smc.lambda = r * kEnvelopeLambdaPerOmegaH * omega_h;
+  c.differentiator.high_gain_bandwidth_rad_s = r * kEnvelopeObserverPerOmegaH * omega_h;
   c.smc.sliding_bandwidth_rad_s = kEnvelopeSlidingPerOmegaH * omega_h;
   return s;
 }

@@ -19,6 +19,8 @@ target_link_libraries(reproduction_test PRIVATE ehagp)
 
 # Issue 13: the rate-aware scenarios track at 100 Hz, 500 Hz and 1 kHz (docs/rates.md).
 ehagp_add_test(rate_scenarios_test rate_scenarios_test.cpp)
+ehagp_add_test(envelope_scenarios_test envelope_scenarios_test.cpp)
+target_link_libraries(envelope_scenarios_test PRIVATE ehagp)
 target_link_libraries(rate_scenarios_test PRIVATE ehagp)
 
 # Issue 16: FIFOs, symlinks, signals, the sweep lock, merges of foreign shards (the CLI without a shell).

@@ -69,10 +69,12 @@ Scenario rate_aware_scenario(const Scenario& base, const std::string& name, doub
 // The envelope design (docs/envelope.md, issue 22): a two-degree-of-freedom SMC+GP on a
 // +-kEnvelopeAmplifierV amplifier. The model-inverse feed-forward of the reference from
 // [nominal] (f_hat = -a^T x_d, the dead-zone inverse) carries the motion; the SMC of eq. (12)
-// is the feedback with gains scaled to the hydraulic mode, measured on the envelope grid at 1 kHz:
-//   lambda = omega_h / 2, omega_o = omega_h / 4, omega_s = omega_h / 6;
+// is the feedback with gains scaled to the hydraulic mode, measured on the envelope grid at 1 kHz
+// and 500 Hz (r = control rate / kEnvelopeReferenceRateHz, at most 1):
+//   lambda = r omega_h / 2, omega_o = r omega_h / 4, omega_s = omega_h / 6;
 // the GP (on s, zero prior) learns the feedback-error label, what the loop adds beyond the model.
 inline constexpr double kEnvelopeAmplifierV = 10.0;
+inline constexpr double kEnvelopeReferenceRateHz = 1000.0;
 inline constexpr double kEnvelopeLambdaPerOmegaH = 0.5;
 inline constexpr double kEnvelopeObserverPerOmegaH = 0.25;
 inline constexpr double kEnvelopeSlidingPerOmegaH = 1.0 / 6.0;

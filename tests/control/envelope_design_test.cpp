@@ -1,0 +1,143 @@
+// The pieces of the envelope design (docs/envelope.md): the model-inverse
+// feed-forward against the plant model itself (EhaPlant, an independent
+// implementation of eq. 1 with the dead zone), the conformal gain's coverage
+// against the Gaussian quantile, the uniform-bound scale by hand, and the
+// validation of the new options.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "ehagp/common/field_error.hpp"
+#include "ehagp/control/calibrated_gain.hpp"
+#include "ehagp/control/controller.hpp"
+#include "ehagp/control/model_feedforward.hpp"
+#include "ehagp/plant/eha_plant.hpp"
+
+namespace ehagp {
+namespace {
+
+ReferenceSample reference(double x, double v, double a, double j) { return {x, v, a, j}; }
+
+// Outside the blend, the plant driven by u = B^-1(w) at the reference's state has x''' = w - a^T x_d.
+TEST(ModelFeedforward, InverseMakesThePlantProduceTheAskedJerk) {
+  const EhaParams p;
+  const EhaPlant plant(p);
+  const ModelFeedforward ff(p, 0.0);
+  for (const ReferenceSample& r : {reference(0.0, 0.0, 0.0, 0.0), reference(0.05, 0.01, 0.5, 2.0),
+                                   reference(-0.1, -0.015, -3.0, -40.0), reference(0.2, 0.02, 100.0, 0.0)}) {
+    const ModelFeedforward::Gains g = ff.gains(r);
+    const State x(r.position, r.velocity, r.acceleration);
+    for (double w : {-3000.0, -100.0, -1.0, 1.0, 50.0, 2500.0}) {
+      const double u = ff.inverse(w, g);
+      const double expected = w + ff.drift(r);
+      EXPECT_NEAR(plant.jerk(x, u), expected, 1e-9 * std::abs(w) + 1e-9) << "w = " << w;
+      EXPECT_NEAR(ff.input_term(u, g), w, 1e-9 * std::abs(w));
+    }
+    // The drift is the plant's jerk with the spool closed (u inside the dead zone).
+    EXPECT_NEAR(ff.drift(r), plant.jerk(x, 0.0), 1e-9 * std::abs(plant.jerk(x, 0.0)) + 1e-12);
+  }
+}
+
+TEST(ModelFeedforward, BlendIsContinuousAndMonotone) {
+  const EhaParams p;
+  const double w0 = 20.0;
+  const ModelFeedforward exact(p, 0.0);
+  const ModelFeedforward ff(p, w0);
+  const ModelFeedforward::Gains g = ff.gains(ReferenceSample{});
+  EXPECT_DOUBLE_EQ(ff.inverse(w0, g), exact.inverse(w0, g));
+  EXPECT_DOUBLE_EQ(ff.inverse(-w0, g), exact.inverse(-w0, g));
+  EXPECT_NEAR(ff.inverse(w0 * (1.0 - 1e-12), g), exact.inverse(w0, g), 1e-9);
+  double before = ff.inverse(-2.0 * w0, g);
+  for (double w = -2.0 * w0; w <= 2.0 * w0; w += 0.25) {
+    const double u = ff.inverse(w, g);
+    EXPECT_GE(u, before) << "w = " << w;
+    before = u;
+  }
+  // Exact inverse at w = 0: the middle of the dead zone, where the spool is closed.
+  EXPECT_DOUBLE_EQ(exact.inverse(0.0, g), 0.5 * (p.deadzone_left_V + p.deadzone_right_V));
+}
+
+// Gibbs & Candes (2021), Prop. 1: |miss rate - alpha| <= (beta_max + gamma) / (gamma K).
+// On i.i.d. N(0, 1) residuals with sigma = 1 the threshold settles near the 97.5 % quantile, 1.95996.
+TEST(ConformalGain, ReachesItsCoverageAndTheGaussianQuantile) {
+  ConformalGain gain(0.95, 0.005, 3.0);
+  std::mt19937_64 rng(7);
+  std::normal_distribution<double> normal(0.0, 1.0);
+  const int n = 400000;
+  int misses = 0;
+  double beta_max = 0.0;
+  double beta_sum = 0.0;
+  for (int k = 0; k < n; ++k) {
+    const double r = normal(rng);
+    if (std::abs(r) > gain.beta()) ++misses;
+    gain.observe(r, 1.0);
+    beta_max = std::max(beta_max, gain.beta());
+    if (k >= n / 2) beta_sum += gain.beta();
+  }
+  const double bound = (beta_max + 0.005) / (0.005 * n);
+  EXPECT_LE(std::abs(static_cast<double>(misses) / n - 0.05), bound);
+  EXPECT_NEAR(beta_sum / (n / 2), 1.95996, 0.03);
+  gain.reset();
+  EXPECT_DOUBLE_EQ(gain.beta(), 3.0);
+  gain.observe(std::nan(""), 1.0);  // ignored
+  EXPECT_DOUBLE_EQ(gain.beta(), 3.0);
+}
+
+TEST(ConformalGain, UniformBoundScaleByHand) {
+  // sqrt(2 log(M / delta)) with M / delta = e^2: exactly 2.
+  EXPECT_NEAR(uniform_bound_scale(std::exp(2.0) * 0.05, 0.05), 2.0, 1e-12);
+  EXPECT_NEAR(uniform_bound_scale(10.0, 0.05), std::sqrt(2.0 * std::log(200.0)), 1e-12);
+}
+
+TEST(EnvelopeOptions, ConflictsAndRangesAreNamed) {
+  ControllerParams p;
+  p.smc.feedforward = FeedforwardKind::kModelInverse;
+  p.nominal_model = true;
+  try {
+    p.validate();
+    FAIL() << "feedforward with nominal_model accepted";
+  } catch (const FieldError& e) {
+    EXPECT_EQ(e.field(), "controller.feedforward");
+  }
+  p.nominal_model = false;
+  p.label = LabelSource::kFeedbackError;
+  p.gp.prior_mean = GpPriorMean::kHeldInput;
+  try {
+    p.validate();
+    FAIL() << "feedback-error label with the held-input prior accepted";
+  } catch (const FieldError& e) {
+    EXPECT_EQ(e.field(), "gp.prior_mean");
+  }
+  p.gp.prior_mean = GpPriorMean::kZero;
+  EXPECT_NO_THROW(p.validate());
+  p.smc.coverage = 1.0;
+  EXPECT_THROW(p.validate(), FieldError);
+  p.smc.coverage = 0.95;
+  p.smc.conformal_step = 0.0;
+  EXPECT_THROW(p.validate(), FieldError);
+  p.smc.conformal_step = 0.01;
+  p.smc.deadzone_blend_m_s3 = -1.0;
+  EXPECT_THROW(p.validate(), FieldError);
+}
+
+// The law with the feed-forward: at rest on a constant reference inside the exact model, no feedback,
+// no compensator, u is the dead-zone inverse of the model's jerk demand (eq. 12 with f_hat on x_d).
+TEST(EnvelopeOptions, LawAppliesTheInverseAndReportsTheModelResidualBase) {
+  ControllerParams p;
+  p.compensator = CompensatorKind::kNone;
+  p.smc.feedforward = FeedforwardKind::kModelInverse;
+  p.smc.kappa = 0.0;
+  TrajectoryParams t;
+  t.kind = TrajectoryKind::kCosine;
+  t.amplitude_m = 0.0;  // x_d = 0: w = 0 - feedback; with y = 0 the feedback is 0
+  SmcController c(p, t, 1e-3);
+  const ControlOutput out = c.step({0.0, 0.0});
+  EXPECT_DOUBLE_EQ(out.u, 0.5 * (p.nominal.deadzone_left_V + p.nominal.deadzone_right_V));
+  // f_hat + b_hat u is the model's jerk (0 here: the spool closed, at rest).
+  EXPECT_NEAR(out.f_hat + c.b_hat() * out.u, 0.0, 1e-12);
+}
+
+}  // namespace
+}  // namespace ehagp

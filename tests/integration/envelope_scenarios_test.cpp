@@ -1,0 +1,87 @@
+// Issue 22 item 4: the envelope design (docs/envelope.md) on the mismatched plant of the
+// issue (valve gains -20 %, dead zone +20 % wider, Ps -10 %, beta_e -20 %, controller
+// unchanged) and on the nominal plant. The bounds are the issue's targets (2 % of A up to
+// 1 Hz), and learning must pay: the GP at least 5x better than the same law without it.
+// Steady-state RMS: the second half of the run, computed here from the ticks.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+#include <string>
+#include <vector>
+
+#include "ehagp/io/config_file.hpp"
+#include "ehagp/scenario/run_scenario.hpp"
+
+namespace ehagp {
+namespace {
+
+const std::vector<std::string> kMismatch{
+    "plant.valve_gain_left_m_V=1.44e-6", "plant.valve_gain_right_m_V=1.76e-6", "plant.deadzone_left_V=-1.32",
+    "plant.deadzone_right_V=1.08",       "plant.supply_pressure_Pa=6.3e6",     "plant.bulk_modulus_Pa=5.6e8"};
+
+// A cosine A (1 - cos 2 pi f t) at share of the envelope amplitude v_max / (2 pi f), v_max = 19.8 mm/s.
+std::vector<std::string> cosine(double f_hz, double share) {
+  const double a = share * 19.8e-3 / (2.0 * std::numbers::pi * f_hz);
+  const double duration = std::max(5.0, std::min(30.0, 10.0 / f_hz));
+  return {"trajectory.kind=cosine", "trajectory.amplitude_m=" + std::to_string(a),
+          "trajectory.period_s=" + std::to_string(1.0 / f_hz), "simulation.duration_s=" + std::to_string(duration)};
+}
+
+struct Result {
+  bool diverged;
+  double steady_rms_m;
+};
+
+Result run(const std::string& scenario, const std::string& controller, std::vector<std::string> sets) {
+  Scenario s = builtin_scenario(scenario);
+  select_controller(s, controller);
+  apply_overrides(s, sets);
+  const ScenarioRun r = run_scenario(s);
+  const double half = 0.5 * s.simulation.duration_s;
+  double sum = 0.0;
+  int n = 0;
+  for (const TickRecord& t : r.record.ticks) {
+    if (t.t < half) continue;
+    const double e = t.x[0] - t.control.ref.position;
+    sum += e * e;
+    ++n;
+  }
+  return {r.metrics.diverged, n > 0 ? std::sqrt(sum / n) : NAN};
+}
+
+std::vector<std::string> join(std::vector<std::string> a, const std::vector<std::string>& b) {
+  a.insert(a.end(), b.begin(), b.end());
+  return a;
+}
+
+TEST(EnvelopeScenario, LearnsTheMismatchedValveAt1Hz) {
+  const double amplitude = 0.5 * 19.8e-3 / (2.0 * std::numbers::pi);
+  const Result gp = run("cobem2019-1khz-envelope", "smc-gp", join(cosine(1.0, 0.5), kMismatch));
+  const Result smc = run("cobem2019-1khz-envelope", "smc", join(cosine(1.0, 0.5), kMismatch));
+  ASSERT_FALSE(gp.diverged);
+  EXPECT_LT(gp.steady_rms_m, 0.02 * amplitude);
+  EXPECT_LT(5.0 * gp.steady_rms_m, smc.steady_rms_m) << "smc " << smc.steady_rms_m << " m, smc-gp " << gp.steady_rms_m;
+}
+
+TEST(EnvelopeScenario, TracksTheNominalPlantWithinTwoPercent) {
+  for (double f : {0.03, 0.3, 1.0}) {
+    const double amplitude = 0.1 * 19.8e-3 / (2.0 * std::numbers::pi * f);
+    const Result gp = run("cobem2019-1khz-envelope", "smc-gp", cosine(f, 0.1));
+    ASSERT_FALSE(gp.diverged) << f << " Hz";
+    EXPECT_LT(gp.steady_rms_m, 0.02 * amplitude) << f << " Hz";
+  }
+}
+
+TEST(EnvelopeScenario, EveryRateStaysBoundedOnTheMismatchedPlant) {
+  for (const char* name : {"cobem2019-500hz-envelope", "cobem2019-1khz-envelope"}) {
+    const Scenario s = builtin_scenario(name);
+    EXPECT_EQ(s.controller.smc.u_max_V, 10.0) << name;
+    const Result gp = run(name, "smc-gp", join(cosine(0.3, 0.5), kMismatch));
+    EXPECT_FALSE(gp.diverged) << name;
+  }
+}
+
+}  // namespace
+}  // namespace ehagp
