@@ -24,6 +24,7 @@ struct Case {
   const char* label;
   const char* policy;
   std::vector<std::string> features;
+  bool envelope = false;  // the envelope design's options: model-inverse feed-forward, conformal kappa
 };
 
 void PrintTo(const Case& c, std::ostream* os) { *os << c.name; }
@@ -43,6 +44,11 @@ TEST_P(ControllerAllocation, StepAllocatesNothing) {
   p.gp.features.clear();
   for (const std::string& f : c.features) p.gp.features.push_back(parse_mode<GpFeature>("gp.features", f));
   p.gp.feature_scales.assign(c.features.size(), 1.0);
+  if (c.envelope) {
+    p.smc.feedforward = FeedforwardKind::kModelInverse;
+    p.smc.gain_rule = GainRule::kConformal;
+    p.smc.deadzone_blend_m_s3 = 5.0;
+  }
   SimulatedController ctrl(p, TrajectoryParams{}, 0.01);
 
   double checksum = 0.0;
@@ -68,7 +74,9 @@ INSTANTIATE_TEST_SUITE_P(
                       Case{"oracle", "oracle", "estimate-difference", "fifo", {"s"}},
                       Case{"gp_jerk_label", "gp", "jerk-differentiator", "fifo", {"s"}},
                       Case{"gp_oracle_label_least_informative", "gp", "oracle", "least-informative", {"s"}},
-                      Case{"gp_three_features", "gp", "estimate-difference", "fifo", {"s", "xdot", "u_prev"}}),
+                      Case{"gp_three_features", "gp", "estimate-difference", "fifo", {"s", "xdot", "u_prev"}},
+                      Case{"envelope_feedback_error", "gp", "feedback-error", "fifo", {"s"}, true},
+                      Case{"envelope_oracle", "oracle", "estimate-difference", "fifo", {"s"}, true}),
     [](const auto& param_info) { return std::string(param_info.param.name); });
 
 // The rig's path: a streamed reference, late and missed samples, and a warm start.

@@ -47,7 +47,7 @@ TEST(ModeTables, EveryModeFieldRoundTripsAndIsDocumented) {
   });
   // compensator, label, boundary_layer, integrator, trajectory.kind, gp.policy, gp.features,
   // gp.prior_mean, and kind + discretization of both differentiators.
-  EXPECT_EQ(mode_fields, 12);
+  EXPECT_EQ(mode_fields, 14);
 }
 
 TEST(ModeTables, UnknownNameNamesFieldValueAndAllowed) {
@@ -104,7 +104,7 @@ TEST(ModeTables, LoaderLocatesTheLine) {
   } catch (const ConfigError& e) {
     EXPECT_STREQ(e.what(),
                  "a.toml:3: controller.label = \"orcale\" is not allowed: it must be one of estimate-difference, "
-                 "jerk-differentiator, oracle (did you mean \"oracle\"?)");
+                 "jerk-differentiator, oracle, feedback-error (did you mean \"oracle\"?)");
   }
 }
 
