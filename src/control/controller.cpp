@@ -290,8 +290,10 @@ ControlOutput SmcController::step_with_oracle(const TickInput& in, double oracle
   }
 
   // Line 13, eq. (12).
+  const double w = -fh - out.d_hat + out.ref.jerk - 2.0 * p.lambda * e_ddot - p.lambda * p.lambda * e_dot -
+                   out.kappa * sat(out.s / out.phi);  // in the printed order: reproduce stays bit for bit
+  // The feedback part of w, for the feedback-error label.
   const double feedback = 2.0 * p.lambda * e_ddot + p.lambda * p.lambda * e_dot + out.kappa * sat(out.s / out.phi);
-  const double w = -fh - out.d_hat + out.ref.jerk - feedback;
   double u = feedforward_ ? feedforward_->inverse(w, gains) : w / b_hat_;
   if (p.u_max_V > 0.0 && std::abs(u) > p.u_max_V) {
     u = std::copysign(p.u_max_V, u);
