@@ -1,6 +1,5 @@
 #include "ehagp/control/calibrated_gain.hpp"
 
-#include <algorithm>
 #include <cmath>
 
 namespace ehagp {
@@ -8,7 +7,7 @@ namespace ehagp {
 void ConformalGain::observe(double residual, double sigma) noexcept {
   if (!std::isfinite(residual) || !std::isfinite(sigma)) return;
   const double miss = std::abs(residual) > beta_ * sigma ? 1.0 : 0.0;
-  beta_ = std::max(0.0, beta_ + step_ * (miss - alpha_));  // the quantile tracker's step
+  beta_ *= std::exp(step_ * (miss - alpha_));  // the quantile tracker's step on log beta
 }
 
 double uniform_bound_scale(double points, double delta) noexcept {

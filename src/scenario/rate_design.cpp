@@ -118,6 +118,10 @@ Scenario envelope_scenario(const Scenario& base, const std::string& name, double
   c.smc.lambda = r * kEnvelopeLambdaPerOmegaH * omega_h;
   c.differentiator.high_gain_bandwidth_rad_s = r * kEnvelopeObserverPerOmegaH * omega_h;
   c.smc.sliding_bandwidth_rad_s = kEnvelopeSlidingPerOmegaH * omega_h;
+  // kappa = eta + beta sigma, beta calibrated to 95 % on the observed residual; phi small so that the
+  // layer is kappa / omega_s at every kappa (the sliding gain stays omega_s when kappa is small).
+  c.smc.gain_rule = GainRule::kConformal;
+  c.smc.phi = kEnvelopeMinimumLayer;
   return s;
 }
 

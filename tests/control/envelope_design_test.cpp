@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -59,24 +60,27 @@ TEST(ModelFeedforward, BlendIsContinuousAndMonotone) {
   EXPECT_DOUBLE_EQ(exact.inverse(0.0, g), 0.5 * (p.deadzone_left_V + p.deadzone_right_V));
 }
 
-// Gibbs & Candes (2021), Prop. 1: |miss rate - alpha| <= (beta_max + gamma) / (gamma K).
+// Gibbs & Candes (2021), Prop. 1 on log beta: |miss rate - alpha| <= (log beta_max - log beta_min + gamma) / (gamma K).
 // On i.i.d. N(0, 1) residuals with sigma = 1 the threshold settles near the 97.5 % quantile, 1.95996.
 TEST(ConformalGain, ReachesItsCoverageAndTheGaussianQuantile) {
-  ConformalGain gain(0.95, 0.005, 3.0);
+  const double gamma = 0.005;
+  ConformalGain gain(0.95, gamma, 3.0);
   std::mt19937_64 rng(7);
   std::normal_distribution<double> normal(0.0, 1.0);
   const int n = 400000;
   int misses = 0;
-  double beta_max = 0.0;
+  double beta_max = 3.0;
+  double beta_min = 3.0;
   double beta_sum = 0.0;
   for (int k = 0; k < n; ++k) {
     const double r = normal(rng);
     if (std::abs(r) > gain.beta()) ++misses;
     gain.observe(r, 1.0);
     beta_max = std::max(beta_max, gain.beta());
+    beta_min = std::min(beta_min, gain.beta());
     if (k >= n / 2) beta_sum += gain.beta();
   }
-  const double bound = (beta_max + 0.005) / (0.005 * n);
+  const double bound = (std::log(beta_max / beta_min) + gamma) / (gamma * n);
   EXPECT_LE(std::abs(static_cast<double>(misses) / n - 0.05), bound);
   EXPECT_NEAR(beta_sum / (n / 2), 1.95996, 0.03);
   gain.reset();

@@ -8,12 +8,13 @@
 // residual |d_k - d_hat_(k-1)| <= beta_(k-1) sigma_(k-1) holds on a share 1 - alpha of the
 // ticks: the quantile tracker of adaptive conformal inference (Gibbs & Candes, NeurIPS
 // 2021; its step on the threshold itself: Angelopoulos, Candes, Tibshirani, "Conformal PID
-// control", NeurIPS 2023),
+// control", NeurIPS 2023), here on log beta so that one step size serves residuals of any
+// scale (the score log(|d - d_hat| / sigma)):
 //
-//   beta_(k+1) = max(0, beta_k + gamma (miss_k - alpha)),   miss_k = 1{|d_k - d_hat_(k-1)| > beta_k sigma_(k-1)},
+//   log beta_(k+1) = log beta_k + gamma (miss_k - alpha),   miss_k = 1{|d_k - d_hat_(k-1)| > beta_k sigma_(k-1)},
 //
-// whose long-run miss rate is alpha to within (beta_max + gamma) / (gamma K) after K ticks
-// for any sequence of residuals (their Proposition 1), no distribution assumed.
+// whose long-run miss rate is alpha to within (log beta_max - log beta_min + gamma) / (gamma K)
+// after K ticks for any sequence of residuals (their Proposition 1), no distribution assumed.
 // The starting beta is the uniform error bound's (Lederer, Umlauft, Hirche, NeurIPS 2019):
 // sqrt(2 log(M / delta)). Plain values; allocation-free, noexcept.
 
@@ -23,7 +24,7 @@ namespace ehagp {
 
 class ConformalGain {
  public:
-  // coverage = 1 - alpha in (0, 1); step = gamma > 0; beta0 >= 0.
+  // coverage = 1 - alpha in (0, 1); step = gamma > 0 (on log beta); beta0 > 0.
   ConformalGain(double coverage, double step, double beta0) noexcept
       : alpha_(1.0 - coverage), step_(step), beta0_(beta0), beta_(beta0) {}
 

@@ -31,7 +31,7 @@ struct SmcParams {
   // online to the coverage below (calibrated_gain.hpp).
   GainRule gain_rule = GainRule::kPaper;
   double coverage = 0.95;        // 1 - alpha of the conformal rule, in [0.5, 0.9999]
-  double conformal_step = 0.01;  // gamma of the conformal rule, > 0
+  double conformal_step = 0.05;  // gamma of the conformal rule, the step of log beta per tick, > 0
 
   // Throws std::invalid_argument naming the field, its value and what is allowed.
   void validate() const;

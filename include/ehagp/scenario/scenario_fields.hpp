@@ -108,7 +108,7 @@ void visit_scenario_fields(Scenario& s, Visitor&& v) {
   v("controller", "gain_rule", smc.gain_rule,
     "paper: kappa = eta + 2|d_hat| + 2 sigma | conformal: kappa = eta + beta sigma, beta calibrated online");
   v("controller", "coverage", smc.coverage, "target share of |d - d_hat| <= beta sigma, in [0.5, 0.9999] (conformal)");
-  v("controller", "conformal_step", smc.conformal_step, "gamma, beta's step per tick, > 0 (conformal)");
+  v("controller", "conformal_step", smc.conformal_step, "gamma, the step of log beta per tick, > 0 (conformal)");
   v("controller", "nominal_model", c.nominal_model,
     "true: f_hat = -a^T x_hat and b_hat from [nominal] (replace f_hat, b_hat); the GP learns the residual");
   visit_plant_fields("nominal", c.nominal, v);
