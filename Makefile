@@ -1,4 +1,6 @@
 # The README's two commands are `make demo` and `make test`; everything else is a helper.
+# No "Entering/Leaving directory" lines from the gmake that cmake --build runs.
+MAKEFLAGS += --no-print-directory
 .PHONY: deps configure build test install test-sanitize test-threads demo figures results experiments bench clean clean-out
 
 deps:
@@ -24,11 +26,15 @@ test-sanitize: deps
 	@cmake --build --preset asan
 	@ctest --preset asan
 
-# The sweep's thread pool (jobs 1, 2, 3; resume; shards; interruption) under ThreadSanitizer.
+# Under ThreadSanitizer: the sweep's thread pool (jobs 1, 2, 3; resume; shards; interruption),
+# SharedOnlineGp (concurrent predicts, add racing predicts), and the Python module built with
+# TSan, its OnlineGp shared by Python threads (libtsan preloaded into /usr/bin/python3).
 test-threads: deps
 	@cmake --preset tsan > /dev/null
 	@cmake --build --preset tsan
 	@TSAN_OPTIONS="halt_on_error=1 second_deadlock_stack=1" ctest --preset tsan
+	@LD_PRELOAD="$$(g++ -print-file-name=libtsan.so)" TSAN_OPTIONS="halt_on_error=1 second_deadlock_stack=1" \
+	  PYTHONPATH=build/tsan/python /usr/bin/python3 -m pytest -q -p no:cacheprovider python/tests/test_gp_threads.py
 
 # libFuzzer targets (clang, ASan + UBSan), FUZZ_SECONDS per target (default 60).
 fuzz: deps
@@ -38,7 +44,9 @@ fuzz: deps
 lint: configure
 	@bash scripts/lint.sh
 
-demo: build
+# The CLI only, its progress in a few lines (scripts/quiet_build.sh), then the reproduction.
+demo: configure
+	@bash scripts/quiet_build.sh release ehagp_cli
 	@build/release/bin/ehagp reproduce --out out/reproduce
 
 # The README's figures: the tuned scenario's four figures from a fresh reproduce.

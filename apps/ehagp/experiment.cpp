@@ -14,13 +14,34 @@
 #include "ehagp/common/name_table.hpp"
 #include "ehagp/common/markdown_cell.hpp"
 #include "ehagp/scenario/run_scenario.hpp"
+#include "ehagp/scenario/simulation_check.hpp"
 
 namespace ehagp::cli {
 namespace fs = std::filesystem;
 
+std::vector<RolePath> run_folder_files(const std::string& dir) {
+  std::vector<RolePath> out;
+  for (const char* file : {"config.toml", "log.schema.json", "log.csv", "metrics.json"}) {
+    out.push_back({(fs::path(dir) / file).string(), "the run's"});
+  }
+  return out;
+}
+
+std::vector<RolePath> compare_folder_files(const std::string& dir) {
+  std::vector<RolePath> out;
+  for (const std::string& name : controller_names()) {
+    const std::vector<RolePath> run = run_folder_files((fs::path(dir) / name).string());
+    out.insert(out.end(), run.begin(), run.end());
+  }
+  for (const std::string& stem : figure_stems()) {
+    for (const char* ext : {".png", ".pdf"}) out.push_back({(fs::path(dir) / (stem + ext)).string(), "the figure"});
+  }
+  return out;
+}
+
 Metrics run_to_dir(const Scenario& scenario, const std::string& dir, const std::atomic<bool>& stop,
                    const std::vector<std::string>& overrides) {
-  scenario.validate();  // before anything is created on disk
+  validate_for_simulation(scenario);  // before anything is created on disk
   if (dir.empty()) throw InputError("--out is empty: give the folder to write");
   write_run_inputs(dir, scenario);
   remove_stale_partials(dir);
@@ -34,20 +55,23 @@ Metrics run_to_dir(const Scenario& scenario, const std::string& dir, const std::
 }
 
 CompareResult compare_to_dir(const Scenario& scenario, const std::string& dir, const std::atomic<bool>& stop,
-                             bool figures, std::ostream& log, const std::vector<std::string>& overrides,
+                             Figures figures, std::ostream& log, const std::vector<std::string>& overrides,
                              const std::vector<std::string>& controllers) {
-  scenario.validate();
+  validate_for_simulation(scenario);
   for (auto it = controllers.begin(); it != controllers.end(); ++it) {
     try {
-      parse_named(controller_table(), "--controllers", *it);
+      controller_kind(*it);
     } catch (const FieldError& e) {
-      throw ConfigError(e.what());
+      throw ConfigError(std::string("--controllers: ") + e.what());
     }
     if (std::find(controllers.begin(), it, *it) != it) {
       throw ConfigError("--controllers: \"" + *it + "\" is named twice: name each controller once");
     }
   }
-  const std::vector<std::string>& chosen = controllers.empty() ? controller_names() : controllers;
+  std::vector<std::string> chosen = controllers;
+  if (chosen.empty()) {
+    for (const std::string_view k : default_compare_kinds()) chosen.emplace_back(k);
+  }
   std::error_code ec;
   for (const std::string& name : controller_names()) {
     for (const char* file : {"log.csv", "metrics.json"}) fs::remove(fs::path(dir) / name / file, ec);
@@ -64,7 +88,7 @@ CompareResult compare_to_dir(const Scenario& scenario, const std::string& dir, c
     select_controller(s, name);
     out.runs.push_back(run_to_dir(s, (fs::path(dir) / name).string(), stop, overrides));
   }
-  if (figures && !stop.load()) out.figures = draw_figures({dir}, stop, log);
+  if (figures != Figures::kNone && !stop.load()) out.figures = draw_figures({dir}, figures, stop, log);
   return out;
 }
 
@@ -113,7 +137,8 @@ std::string metrics_table(const std::vector<Metrics>& runs) {
       status = "interrupted";
     }
     os << "| " << markdown_cell(m.scenario) << " | " << markdown_cell(m.controller) << " |";
-    for (const char* name : kTableMetrics) os << " " << cell(m, name) << " |";
+    // A diverged run's statistics cover its blow-up, not a result: "—" (its metrics.json keeps them).
+    for (const char* name : kTableMetrics) os << " " << (m.diverged ? "—" : cell(m, name)) << " |";
     os << " " << status << " |\n";
   }
   return os.str();
@@ -129,8 +154,11 @@ std::string metrics_table_legend() {
   return out;
 }
 
-FigureResult draw_figures(const std::vector<std::string>& dirs, const std::atomic<bool>& stop, std::ostream& log) {
-  const FigureResult r = run_figure_script("plot_figures.py", dirs, stop, log, "figures");
+FigureResult draw_figures(const std::vector<std::string>& dirs, Figures formats, const std::atomic<bool>& stop,
+                          std::ostream& log) {
+  std::vector<std::string> args = dirs;
+  if (formats == Figures::kPngPdf) args.emplace_back("--pdf");
+  const FigureResult r = run_figure_script("plot_figures.py", args, stop, log, "figures");
   if (r == FigureResult::kDrawn) {
     for (const std::string& dir : dirs) log << "figures: written to " << dir << "\n";
   }

@@ -88,7 +88,20 @@ def test_predict_is_vectorized_and_checks_shapes():
     assert single.shape == (1,) and single[0] == mean[0]
     with pytest.raises(ValueError, match="rows of 2 values"):
         gp.predict(np.zeros((3, 3)))
-    assert gp.add([math.nan, 0.0], 1.0) == "rejected-non-finite"
+
+
+def test_add_raises_value_error_on_wrong_shape_and_non_finite_values():
+    gp = ehagp.OnlineGp(2, 10, (0.1, 1.0, [1.0, 1.0]))
+    for x in ([1.0], [1.0, 2.0, 3.0], np.zeros((1, 2)), 5.0):
+        with pytest.raises(ValueError, match=r"add: x must hold 2 values \(shape \(2,\)\), got shape"):
+            gp.add(x, 1.0)
+    for x, y in (([math.nan, 0.0], 1.0), ([0.0, math.inf], 1.0), ([0.0, 0.0], math.nan), ([0.0, 0.0], -math.inf)):
+        with pytest.raises(ValueError, match="add: x and y must be finite"):
+            gp.add(x, y)
+    assert gp.size == 0
+    assert gp.add([0.0, 0.0], 1.0) == "added" and gp.size == 1
+    with pytest.raises(ValueError, match=r"got shape \(3, 3\)"):
+        gp.predict(np.zeros((3, 3)))
 
 
 def test_bad_hyperparameters_and_policy_name_the_field():
@@ -113,3 +126,69 @@ def test_fit_gp_equals_cli(tmp_path, cli):
         assert fit["signal_std"] == expected["signal_std"]
         assert fit["lengthscales"] == expected["lengthscales"]
         assert fit["feature_scales"] == expected["feature_scales"]
+
+
+@pytest.fixture(scope="module")
+def held_input_run(tmp_path_factory, cli):
+    """A run with gp.prior_mean = held-input written by the CLI (its folder holds config.toml)."""
+    out = tmp_path_factory.mktemp("held")
+    p = cli("run", "--scenario", "cobem2019-tuned", "--set", "gp.prior_mean=held-input",
+            "--set", "simulation.duration_s=10", "--out", out)
+    assert p.returncode == 0, p.stderr
+    return out
+
+
+FIT_ARGS = ("--features", "s,xdot", "--restarts", "2", "--max-points", "150")
+
+
+def cli_fit(cli, log, out, *extra):
+    p = cli("fit-gp", log, *FIT_ARGS, *extra, "--out", out)
+    assert p.returncode == 0, p.stderr
+    import tomllib
+    return tomllib.loads(out.read_text())["gp"], p.stderr
+
+
+def test_fit_gp_takes_the_prior_mean_and_b_hat_of_the_run_like_the_cli(held_input_run, cli, tmp_path):
+    expected, stderr = cli_fit(cli, held_input_run / "log.csv", tmp_path / "gp.toml")
+    assert "prior mean held-input, b_hat 380 from" in stderr and expected["prior_mean"] == "held-input"
+    s = ehagp.scenario(held_input_run / "config.toml")
+    for log in (held_input_run / "log.csv", str(held_input_run / "log.csv"), ehagp.run(s)):
+        with pytest.warns(ehagp.FitWarning):
+            fit = ehagp.fit_gp(log, features=["s", "xdot"], restarts=2, max_points=150)
+        assert (fit["prior_mean"], fit["b_hat"]) == ("held-input", 380.0)
+        for key in ("noise_std", "signal_std", "lengthscales", "feature_scales"):
+            assert fit[key] == expected[key], key
+    # Given explicitly, prior_mean wins over the run's, as --prior-mean does.
+    expected_zero, _ = cli_fit(cli, held_input_run / "log.csv", tmp_path / "gp0.toml", "--prior-mean", "zero")
+    fit = ehagp.fit_gp(held_input_run / "log.csv", features=["s", "xdot"], restarts=2, max_points=150,
+                       prior_mean="zero")
+    assert fit["noise_std"] == expected_zero["noise_std"] and fit["lengthscales"] == expected_zero["lengthscales"]
+
+
+def test_fit_gp_warns_with_the_cli_text_and_reports_progress(held_input_run, cli, tmp_path):
+    _, stderr = cli_fit(cli, held_input_run / "log.csv", tmp_path / "gp.toml")
+    cli_warning = next(line for line in stderr.splitlines() if line.startswith("fit-gp: warning: "))
+    calls = []
+    with pytest.warns(ehagp.FitWarning) as caught:
+        ehagp.fit_gp(held_input_run / "log.csv", features=["s", "xdot"], restarts=2, max_points=150,
+                     progress=lambda done, total, elapsed: calls.append((done, total, elapsed)))
+    [w] = caught
+    assert str(w.message) == "fit_gp: " + cli_warning.removeprefix("fit-gp: warning: ").removesuffix(" (try --check)")
+    assert [c[:2] for c in calls][-1] == (calls[-1][1], calls[-1][1]) and calls[-1][1] >= 2
+    assert all(b[0] > a[0] and b[2] >= a[2] for a, b in zip(calls, calls[1:]))
+
+
+def test_fit_gp_advises_the_held_input_prior_in_python_words(tmp_path, cli):
+    """The tuned run with the paper's GP (prior mean zero): labels mostly -b_hat u[k-1]."""
+    assert cli("run", "--scenario", "cobem2019-tuned", "--controller", "smc-gp", "--out", tmp_path).returncode == 0
+    p = cli("fit-gp", tmp_path / "log.csv", "--restarts", "2", "--max-points", "200", "--out", tmp_path / "gp.toml")
+    assert p.returncode == 0, p.stderr
+    lines = [line.removeprefix("fit-gp: ") for line in p.stderr.splitlines()]
+    warning = next(line.removeprefix("warning: ") for line in lines if line.startswith("warning: "))
+    advice = next(line for line in lines if line.startswith("the labels are dominated by b_hat u[k-1]"))
+    with pytest.warns(ehagp.FitWarning) as caught:
+        ehagp.fit_gp(tmp_path / "log.csv", restarts=2, max_points=200)
+    [w] = caught
+    python_advice = advice.replace("--prior-mean held-input", 'prior_mean="held-input"').replace(
+        "--set gp.prior_mean=held-input", 'gp__prior_mean="held-input"')
+    assert str(w.message) == f"fit_gp: {warning.removesuffix(' (try --check)')}; {python_advice}"

@@ -39,6 +39,13 @@ constexpr std::array<Named<GainRule>, 2> kGainRuleNames{{
     {"conformal", GainRule::kConformal},
 }};
 
+constexpr std::array<Named<ServoFeedforward>, 4> kServoFeedforwardNames{{
+    {"none", ServoFeedforward::kNone},
+    {"velocity", ServoFeedforward::kVelocity},
+    {"acceleration", ServoFeedforward::kAcceleration},
+    {"model", ServoFeedforward::kModel},
+}};
+
 }  // namespace
 
 std::span<const Named<CompensatorKind>> mode_names(CompensatorKind) noexcept { return kCompensatorNames; }
@@ -47,5 +54,6 @@ std::span<const Named<BoundaryLayer>> mode_names(BoundaryLayer) noexcept { retur
 std::span<const Named<GpPriorMean>> mode_names(GpPriorMean) noexcept { return kPriorMeanNames; }
 std::span<const Named<FeedforwardKind>> mode_names(FeedforwardKind) noexcept { return kFeedforwardNames; }
 std::span<const Named<GainRule>> mode_names(GainRule) noexcept { return kGainRuleNames; }
+std::span<const Named<ServoFeedforward>> mode_names(ServoFeedforward) noexcept { return kServoFeedforwardNames; }
 
 }  // namespace ehagp

@@ -130,7 +130,7 @@ TEST(EnvelopeOptions, ConflictsAndRangesAreNamed) {
 // no compensator, u is the dead-zone inverse of the model's jerk demand (eq. 12 with f_hat on x_d).
 TEST(EnvelopeOptions, LawAppliesTheInverseAndReportsTheModelResidualBase) {
   ControllerParams p;
-  p.compensator = CompensatorKind::kNone;
+  p.kind = "smc";
   p.smc.feedforward = FeedforwardKind::kModelInverse;
   p.smc.kappa = 0.0;
   TrajectoryParams t;
@@ -140,7 +140,7 @@ TEST(EnvelopeOptions, LawAppliesTheInverseAndReportsTheModelResidualBase) {
   const ControlOutput out = c.step({0.0, 0.0});
   EXPECT_DOUBLE_EQ(out.u, 0.5 * (p.nominal.deadzone_left_V + p.nominal.deadzone_right_V));
   // f_hat + b_hat u is the model's jerk (0 here: the spool closed, at rest).
-  EXPECT_NEAR(out.f_hat + c.b_hat() * out.u, 0.0, 1e-12);
+  EXPECT_NEAR(out.smc.f_hat + c.b_hat() * out.u, 0.0, 1e-12);
 }
 
 }  // namespace
