@@ -5,12 +5,13 @@
 #
 #   component   pieces                          external packages
 #   control     common plant estimate gp control  Eigen3
+#               record (tick record, log.csv writer)
 #               rig (the UDP rig link)          POSIX only
 #   sim         integrate sim                   SUNDIALS (cvode, nvecserial)
 #   scenario    scenario
 #   io          io                              tomlplusplus
-#   sweep       sweep, tune (ehagp tune's search)
-#   ident       ident (identification)          Ceres
+#   sweep       sweep
+#   ident       ident (identification), tune (ehagp tune's search: its quality gate reads ident)  Ceres
 #   ehagp       ehagp (everything), cli (the ehagp program)
 
 include(CMakePackageConfigHelpers)
@@ -23,12 +24,12 @@ set(ehagp_package_components control sim scenario io sweep ident ehagp)
 function(ehagp_component_of piece out)
   if(piece IN_LIST ehagp_package_components)
     set(${out} ${piece} PARENT_SCOPE)
-  elseif(piece MATCHES "^(common|plant|estimate|gp|rig)$")
+  elseif(piece MATCHES "^(common|plant|estimate|gp|record|rig)$")
     set(${out} control PARENT_SCOPE)
   elseif(piece STREQUAL "integrate")
     set(${out} sim PARENT_SCOPE)
   elseif(piece STREQUAL "tune")
-    set(${out} sweep PARENT_SCOPE)
+    set(${out} ident PARENT_SCOPE)
   else()
     message(FATAL_ERROR "ehagp_component_of: piece '${piece}' is in no package component (cmake/ehagp_package.cmake)")
   endif()
