@@ -1,5 +1,6 @@
 #include "ehagp/scenario/rate_design.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
@@ -102,6 +103,27 @@ Scenario rate_aware_scenario(const Scenario& base, const std::string& name, doub
   s.controller.smc.boundary_layer = BoundaryLayer::kBandwidth;
   s.controller.smc.sliding_bandwidth_rad_s = d.sliding_bandwidth_rad_s;
   s.controller.smc.u_max_V = amplifier_limit_V(base.controller);  // a rig's amplifier (issue 22)
+  return s;
+}
+
+Scenario envelope_scenario(const Scenario& base, const std::string& name, double control_rate_hz,
+                           const SensorParams& sensor) {
+  Scenario s = rate_aware_scenario(base, name, control_rate_hz, sensor);
+  const double omega_h = std::sqrt(derived_quantities(s.controller.nominal).a.a1);
+  const double r = std::min(1.0, control_rate_hz / kEnvelopeReferenceRateHz);
+  ControllerParams& c = s.controller;
+  c.smc.u_max_V = kEnvelopeAmplifierV;
+  c.smc.feedforward = FeedforwardKind::kModelInverse;
+  c.nominal_model = false;
+  c.label = LabelSource::kFeedbackError;
+  c.gp.prior_mean = GpPriorMean::kZero;
+  c.smc.lambda = r * kEnvelopeLambdaPerOmegaH * omega_h;
+  c.differentiator.high_gain_bandwidth_rad_s = r * kEnvelopeObserverPerOmegaH * omega_h;
+  c.smc.sliding_bandwidth_rad_s = kEnvelopeSlidingPerOmegaH * omega_h;
+  // kappa = eta + beta sigma, beta calibrated to 95 % on the observed residual; phi small so that the
+  // layer is kappa / omega_s at every kappa (the sliding gain stays omega_s when kappa is small).
+  c.smc.gain_rule = GainRule::kConformal;
+  c.smc.phi = kEnvelopeMinimumLayer;
   return s;
 }
 

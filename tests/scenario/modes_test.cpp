@@ -46,9 +46,10 @@ TEST(ModeTables, EveryModeFieldRoundTripsAndIsDocumented) {
     }
   });
   // label, boundary_layer, integrator, trajectory.kind, gp.policy, gp.features, gp.prior_mean,
-  // kind + discretization of both differentiators, and p_ff / pid_ff.feedforward (controller.kind
-  // is a string checked against the controller-kind table, not an enum).
-  EXPECT_EQ(mode_fields, 13);
+  // kind + discretization of both differentiators, p_ff / pid_ff.feedforward, controller.feedforward
+  // and controller.gain_rule (controller.kind is a string checked against the controller-kind table,
+  // not an enum).
+  EXPECT_EQ(mode_fields, 15);
 }
 
 TEST(ModeTables, UnknownNameNamesFieldValueAndAllowed) {
@@ -123,7 +124,7 @@ TEST(ModeTables, LoaderLocatesTheLine) {
   } catch (const ConfigError& e) {
     EXPECT_STREQ(e.what(),
                  "a.toml:3: controller.label = \"orcale\" is not allowed: it must be one of estimate-difference, "
-                 "jerk-differentiator, oracle (did you mean \"oracle\"?)");
+                 "jerk-differentiator, oracle, feedback-error (did you mean \"oracle\"?)");
   }
 }
 
