@@ -134,7 +134,7 @@ TEST_F(PlotCommand, FiguresArePngUnlessPdfAndTheSameBytesEachTime) {
 TEST_F(PlotCommand, ReproduceShowsADivergedRunAsDashesAndWarnsOfClampsOnTheTerminal) {
   const CliResult r = cli({"reproduce", "--no-figures", "--out", "r"});
   ASSERT_EQ(r.code, 0) << r.err;
-  const std::string dashes = " — | — | — | — | — | — | — | diverged at t = 3.66 s |";
+  const std::string dashes = " — | — | — | — | — | — | — | — | diverged at t = 3.66 s |";  // 8 metric columns
   EXPECT_NE(r.out.find("| cobem2019 | smc-gp |" + dashes), std::string::npos) << r.out;
   const std::string report = slurp(work_ / "r" / "report.md");
   EXPECT_NE(report.find("| cobem2019 | smc-gp |" + dashes), std::string::npos) << report;
