@@ -44,6 +44,7 @@ constexpr std::array<ControllerKind, 5> kKinds{{
 
 std::vector<std::string_view> kind_names() {
   std::vector<std::string_view> names;
+  names.reserve(kKinds.size());
   for (const ControllerKind& k : kKinds) names.push_back(k.name);
   return names;
 }

@@ -191,6 +191,7 @@ Scenario builtin_scenario(const std::string& name) {
 
 std::vector<std::string> controller_names() {
   std::vector<std::string> out;
+  out.reserve(controller_kinds().size());
   for (const ControllerKind& k : controller_kinds()) out.emplace_back(k.name);
   return out;
 }
