@@ -43,13 +43,6 @@ int exit_code(const std::vector<Metrics>& runs) {
   return kExitOk;
 }
 
-// "smc, smc-gp, ...": the kinds of the controller table.
-std::string kind_names() {
-  const std::vector<std::string> names = controller_names();
-  const std::vector<std::string_view> views(names.begin(), names.end());
-  return join_names(views);
-}
-
 // out is the folder of the run, or with per_controller the parent of one folder per controller.
 void report_stops(const std::vector<Metrics>& runs, const std::string& out, bool per_controller) {
   for (const Metrics& m : runs) {
@@ -112,7 +105,7 @@ void add_run_command(CLI::App& app, Action& action) {
   auto opts = std::make_shared<RunOptions>();
   CLI::App* cmd = app.add_subcommand("run", "one closed-loop run: DIR/log.csv and DIR/metrics.json");
   opts->scenario.add_to(*cmd, "cobem2019-tuned");
-  cmd->add_option("--controller", opts->controller, "one of " + kind_names() + " (default: the scenario's)");
+  cmd->add_option("--controller", opts->controller, "one of " + join_names(controller_kind_names()) + " (default: the scenario's)");
   cmd->add_option("--out", opts->out, "output folder")->capture_default_str();
   add_force_flag(*cmd, opts->force);
   cmd->callback([opts, &action] { action = [opts] { return run(*opts); }; });
@@ -125,7 +118,7 @@ void add_compare_command(CLI::App& app, Action& action) {
   cmd->add_option("--out", opts->out, "output folder: DIR/<controller>/{log.csv,metrics.json}, figures")
       ->capture_default_str();
   cmd->add_option("--controllers", opts->controllers,
-                  "comma-separated, of " + kind_names() + " (default: " + join_names(default_compare_kinds()) +
+                  "comma-separated, of " + join_names(controller_kind_names()) + " (default: " + join_names(default_compare_kinds()) +
                       "; the simulator-only oracle on request)")
       ->delimiter(',');
   add_figure_flags(*cmd, opts->no_figures, opts->pdf);

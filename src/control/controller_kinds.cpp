@@ -42,16 +42,16 @@ constexpr std::array<ControllerKind, 5> kKinds{{
      CompensatorKind::kNone, &ControllerParams::pid_ff, make_pid_ff},
 }};
 
-std::vector<std::string_view> kind_names() {
+}  // namespace
+
+std::span<const ControllerKind> controller_kinds() noexcept { return kKinds; }
+
+std::vector<std::string_view> controller_kind_names() {
   std::vector<std::string_view> names;
   names.reserve(kKinds.size());
   for (const ControllerKind& k : kKinds) names.push_back(k.name);
   return names;
 }
-
-}  // namespace
-
-std::span<const ControllerKind> controller_kinds() noexcept { return kKinds; }
 
 std::vector<std::string_view> default_compare_kinds() {
   std::vector<std::string_view> names;
@@ -65,7 +65,7 @@ const ControllerKind& controller_kind(std::string_view name) {
   for (const ControllerKind& k : kKinds) {
     if (k.name == name) return k;
   }
-  const std::vector<std::string_view> names = kind_names();
+  const std::vector<std::string_view> names = controller_kind_names();
   throw_unknown_name("controller.kind", name, names);
 }
 

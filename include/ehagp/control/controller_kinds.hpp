@@ -40,6 +40,8 @@ struct ControllerKind {
 
 // The rows, in the order of compare's default and the reports.
 std::span<const ControllerKind> controller_kinds() noexcept;
+// The rows' names, in order.
+std::vector<std::string_view> controller_kind_names();
 // The row named name; throws FieldError("controller.kind", ...) listing the names (did you mean).
 const ControllerKind& controller_kind(std::string_view name);
 // The compare default: every kind that is not simulator-only, in table order.
