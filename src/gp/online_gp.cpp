@@ -17,17 +17,20 @@ bool all_finite(std::span<const double> x) noexcept {
   return std::all_of(x.begin(), x.end(), [](double v) { return std::isfinite(v); });
 }
 
-double dot(const double* a, const double* b, std::size_t n) noexcept {
-  double s = 0.0;
-  for (std::size_t i = 0; i < n; ++i) s += a[i] * b[i];
-  return s;
-}
+// v^T D^-1 v (inverse pivots d = diag(D^-1)) and v.weights, in one loop: two
+// chains of additions, each as long as the loop, that run side by side.
+struct QueryProducts {
+  double vv;
+  double v_weights;
+};
 
-// a^T D^-1 a for the inverse pivots w = diag(D^-1).
-double weighted_square(const double* a, const double* w, std::size_t n) noexcept {
-  double s = 0.0;
-  for (std::size_t i = 0; i < n; ++i) s += a[i] * a[i] * w[i];
-  return s;
+QueryProducts query_products(const double* v, const double* d, const double* weights, std::size_t n) noexcept {
+  QueryProducts p{0.0, 0.0};
+  for (std::size_t i = 0; i < n; ++i) {
+    p.vv += v[i] * v[i] * d[i];
+    p.v_weights += v[i] * weights[i];
+  }
+  return p;
 }
 
 std::size_t checked_capacity(std::size_t capacity) {
@@ -82,8 +85,9 @@ void OnlineGp::solve_at(std::span<const double> x) noexcept {
   }
   // With K_N + sigma^2 I = U D U^T: k*^T (K + sigma^2 I)^-1 k* = v^T D^-1 v and
   // k*^T (K + sigma^2 I)^-1 h~ = v^T D^-1 U^-1 h~ = v.weights.
-  query_vv_ = weighted_square(v, factor_.inverse_pivots().data(), n);
-  query_v_solved_ = dot(v, weights_.data(), n);
+  const QueryProducts products = query_products(v, factor_.inverse_pivots().data(), weights_.data(), n);
+  query_vv_ = products.vv;
+  query_v_solved_ = products.v_weights;
   query_valid_ = true;
 }
 
