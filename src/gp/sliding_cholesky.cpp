@@ -281,10 +281,13 @@ void SlidingCholesky::remove(std::size_t index, std::span<double> weights,
   const Slots old_u{data_.data(), slots_, head_};
   // The trailing block must become U33' D3' U33'^T = U33 D3 U33^T + d_r u u^T,
   // u the removed column below row r; u[i - r - 1] and b'[i - 1] (old row i)
-  // are placed to start a cache line where the factor's row i does.
-  double* u = update_.data() + (head_ + r + 1) % kLine;
+  // are placed to start a cache line where the factor's row i does. Column 0
+  // is so placed in its slot, which no column uses after the removal: u is
+  // updated there in place; a column r > 0 is copied out first (its slot
+  // takes column r - 1).
+  double* u = r == 0 ? old_u[0] + 1 : update_.data() + (head_ + r + 1) % kLine;
   double* rhs = solve_.data() + (head_ + 1) % kLine;
-  std::copy(old_u[r] + 1, old_u[r] + (n - r), u);
+  if (r != 0) std::copy(old_u[r] + 1, old_u[r] + (n - r), u);
   const double gamma = inverse_pivots_[r];
   const double z = weights[r];
   // Columns left of r lose row r and move one slot on, into the freed slot

@@ -113,7 +113,7 @@ class SlidingCholesky {
   std::size_t head_ = 0;                // slot of column 0
   AlignedVector data_;                  // S slots of S + 1 doubles
   std::vector<double> inverse_pivots_;  // 1 / d_j by column
-  AlignedVector update_;                // remove(): the removed column below the diagonal
+  AlignedVector update_;                // remove(): the removed column below the diagonal (index > 0)
   AlignedVector solve_;                 // remove(): its right-hand side
   std::vector<double> scratch_;         // factorize(): the pivots
 };
