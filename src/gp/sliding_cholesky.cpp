@@ -56,16 +56,27 @@ ColumnUpdate column_update(double p, double inverse_pivot, double& gamma) noexce
   return c;
 }
 
+// x, rounded to a double where it stands: GCC may not fuse it into the
+// addition or subtraction that takes it (its default -ffp-contract=fast
+// fuses across statements; a fused multiply-add rounds once).
+[[gnu::always_inline]] inline double rounded(double x) noexcept {
+#if defined(__GNUC__) && defined(__x86_64__)
+  asm("" : "+x"(x));  // x is in a register here: an empty instruction the compiler cannot see through
+#endif
+  return x;
+}
+
 // The B x B diagonal block of B columns of a unit factor (cols[k]: column
-// j + k, entry t - k for row j + t): b[t], t < B, solved, into bk too. One
-// out-of-line copy for both solves below, so that they round alike (inlined,
-// the compiler may fuse its multiplications and subtractions differently).
+// j + k, entry t - k for row j + t): b[t], t < B, solved, into bk too.
+// Inlined into both solves below, each product rounded before it is
+// subtracted: so that they round alike, and as this block did out of line,
+// compiled for baseline x86-64 (without FMA).
 template <std::size_t B>
-[[gnu::noinline]] void forward_diagonal_block(const double* const* cols, double* __restrict b,
-                                              double* __restrict bk) noexcept {
+[[gnu::always_inline]] inline void forward_diagonal_block(const double* const* cols, double* __restrict b,
+                                                          double* __restrict bk) noexcept {
   for (std::size_t t = 0; t < B; ++t) {
     double s = b[t];
-    for (std::size_t k = 0; k < t; ++k) s -= bk[k] * cols[k][t - k];
+    for (std::size_t k = 0; k < t; ++k) s -= rounded(bk[k] * cols[k][t - k]);
     bk[t] = s;
     b[t] = s;
   }
