@@ -17,21 +17,6 @@ bool all_finite(std::span<const double> x) noexcept {
   return std::all_of(x.begin(), x.end(), [](double v) { return std::isfinite(v); });
 }
 
-// v^T D^-1 v (inverse pivots d = diag(D^-1)) and v.weights, in one loop: two
-// chains of additions, each as long as the loop, that run side by side.
-struct QueryProducts {
-  double vv;
-  double v_weights;
-};
-
-QueryProducts query_products(const double* v, const double* d, const double* weights, std::size_t n) noexcept {
-  QueryProducts p{0.0, 0.0};
-  for (std::size_t i = 0; i < n; ++i) {
-    p.vv += v[i] * v[i] * d[i];
-    p.v_weights += v[i] * weights[i];
-  }
-  return p;
-}
 
 std::size_t checked_capacity(std::size_t capacity) {
   if (capacity == 0) throw std::invalid_argument("capacity = 0 is not allowed: it must be >= 1");
@@ -75,17 +60,17 @@ void OnlineGp::solve_at(std::span<const double> x) noexcept {
   const std::size_t n = size();
   std::copy(x.begin(), x.end(), query_input_.begin());
   query_prior_ = prior_mean_(x);
-  double* v = query_solve_.data();
-  kernel_.evaluate_against(x.data(), inputs_.data(), n, v);  // k(s, s*)
-  if (pending_eviction_) {                                  // v = U^-1 k(s, s*)
-    factor_.remove(*pending_eviction_, weights_, query_solve_);
+  kernel_.evaluate_against(x.data(), inputs_.data(), n, query_solve_.data());  // k(s, s*)
+  // v = U^-1 k(s, s*). With K_N + sigma^2 I = U D U^T: k*^T (K + sigma^2 I)^-1 k*
+  // = v^T D^-1 v and k*^T (K + sigma^2 I)^-1 h~ = v^T D^-1 U^-1 h~ = v.weights.
+  SlidingCholesky::SolveProducts products;
+  if (pending_eviction_) {  // the products summed in the same pass
+    products = factor_.remove(*pending_eviction_, weights_, query_solve_);
     pending_eviction_.reset();
   } else {
     factor_.forward_solve(query_solve_);
+    products = factor_.products(query_solve_, weights_);
   }
-  // With K_N + sigma^2 I = U D U^T: k*^T (K + sigma^2 I)^-1 k* = v^T D^-1 v and
-  // k*^T (K + sigma^2 I)^-1 h~ = v^T D^-1 U^-1 h~ = v.weights.
-  const QueryProducts products = query_products(v, factor_.inverse_pivots().data(), weights_.data(), n);
   query_vv_ = products.vv;
   query_v_solved_ = products.v_weights;
   query_valid_ = true;

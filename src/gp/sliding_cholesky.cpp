@@ -82,6 +82,14 @@ template <std::size_t B>
   }
 }
 
+// One entry of SlidingCholesky::SolveProducts, each product rounded before
+// it is added: the same bits in a loop compiled with FMA or without.
+[[gnu::always_inline]] inline void add_products(SlidingCholesky::SolveProducts& p, double v, double inverse_pivot,
+                                                double weight) noexcept {
+  p.vv += rounded(v * v * inverse_pivot);
+  p.v_weights += rounded(v * weight);
+}
+
 // b[t] (row j + t, t < m = n - j) <- the forward substitution with B such
 // columns: the same operations in the same order as the solve in
 // update_columns(), so that a solve fused with a removal gives the same bits
@@ -159,13 +167,15 @@ template <std::size_t B>
 // j + t) is forward-solved with the new columns as they come. B columns per
 // pass over w and b: one load and store of each per B entries of the factor.
 // `aligned`: the first row t >= B whose entries start a cache line (the
-// same t in every column, w and b; see SlidingCholesky's storage).
+// same t in every column, w and b; see SlidingCholesky's storage). The new
+// entries of b, 1 / D and weights are final here: their products go into
+// `products` as they come.
 template <std::size_t B>
 [[gnu::always_inline]] inline void update_columns(double* const* cols, std::size_t j, std::size_t m,
                                                   std::size_t aligned, double* __restrict wr,
                                                   double* __restrict inverse_pivots, double& gamma,
-                                                  double* __restrict weights, double& z,
-                                                  double* __restrict br) noexcept {
+                                                  double* __restrict weights, double& z, double* __restrict br,
+                                                  SlidingCholesky::SolveProducts& products) noexcept {
   ColumnUpdate c[B];
   for (std::size_t t = 0; t < B; ++t) {  // the B x B diagonal block, row by row
     double x = wr[t];
@@ -186,6 +196,7 @@ template <std::size_t B>
     z -= c[k].p * weights[j + k];
     weights[j + k - 1] = weights[j + k] + c[k].beta * z;
   }
+  for (std::size_t k = 0; k < B; ++k) add_products(products, bk[k], inverse_pivots[j + k - 1], weights[j + k - 1]);
 }
 
 // Old columns j = first.. of the factor, updated in place by the rank-one
@@ -198,7 +209,7 @@ template <std::size_t B>
 EHAGP_SIMD_CLONES
 void update_and_solve(Slots old_u, std::size_t first, std::size_t n, double* __restrict w,
                       double* __restrict inverse_pivots, double gamma, double* __restrict weights,
-                      double z, double* __restrict b) noexcept {
+                      double z, double* __restrict b, SlidingCholesky::SolveProducts& products) noexcept {
   const auto aligned_row = [&](std::size_t j, std::size_t from) {  // relative to j
     return from + (kLine - (old_u.head + j + from) % kLine) % kLine;
   };
@@ -206,18 +217,18 @@ void update_and_solve(Slots old_u, std::size_t first, std::size_t n, double* __r
   for (; j + 4 <= n; j += 4) {
     double* const cols[4] = {old_u[j], old_u[j + 1], old_u[j + 2], old_u[j + 3]};
     update_columns<4>(cols, j, n - j, aligned_row(j, 4), w + (j - first), inverse_pivots, gamma, weights, z,
-                      b + (j - 1));
+                      b + (j - 1), products);
   }
   if (j + 2 <= n) {
     double* const cols[2] = {old_u[j], old_u[j + 1]};
     update_columns<2>(cols, j, n - j, aligned_row(j, 2), w + (j - first), inverse_pivots, gamma, weights, z,
-                      b + (j - 1));
+                      b + (j - 1), products);
     j += 2;
   }
   if (j < n) {
     double* const cols[1] = {old_u[j]};
     update_columns<1>(cols, j, n - j, aligned_row(j, 1), w + (j - first), inverse_pivots, gamma, weights, z,
-                      b + (j - 1));
+                      b + (j - 1), products);
   }
 }
 
@@ -285,8 +296,8 @@ void SlidingCholesky::append(std::span<const double> solved, double pivot) noexc
   size_ = n + 1;
 }
 
-void SlidingCholesky::remove(std::size_t index, std::span<double> weights,
-                             std::span<double> b) noexcept {
+SlidingCholesky::SolveProducts SlidingCholesky::remove(std::size_t index, std::span<double> weights,
+                                                       std::span<double> b) noexcept {
   const std::size_t n = size_;
   const std::size_t r = index;
   const Slots old_u{data_.data(), slots_, head_};
@@ -317,9 +328,20 @@ void SlidingCholesky::remove(std::size_t index, std::span<double> weights,
   head_ = head_ + 1 == slots_ ? 0 : head_ + 1;
   size_ = n - 1;
   forward_substitution(Slots{data_.data(), slots_, head_}, r, size_, rhs);  // the columns left of r
+  SolveProducts p;
+  for (std::size_t i = 0; i < r; ++i) add_products(p, rhs[i], inverse_pivots_[i], weights[i]);  // unchanged there
   // Old column j > r is in the slot of new column j - 1.
-  update_and_solve(old_u, r + 1, n, u, inverse_pivots_.data(), gamma, weights.data(), z, rhs);
-  if (!b.empty()) std::copy(rhs, rhs + (n - 1), b.begin());
+  update_and_solve(old_u, r + 1, n, u, inverse_pivots_.data(), gamma, weights.data(), z, rhs, p);
+  if (b.empty()) return {};
+  std::copy(rhs, rhs + (n - 1), b.begin());
+  return p;
+}
+
+SlidingCholesky::SolveProducts SlidingCholesky::products(std::span<const double> v,
+                                                         std::span<const double> weights) const noexcept {
+  SolveProducts p;
+  for (std::size_t i = 0; i < size_; ++i) add_products(p, v[i], inverse_pivots_[i], weights[i]);
+  return p;
 }
 
 bool SlidingCholesky::factorize() noexcept {

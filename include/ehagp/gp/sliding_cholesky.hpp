@@ -83,13 +83,22 @@ class SlidingCholesky {
   // D^-1 solved. Requires size() < capacity().
   void append(std::span<const double> solved, double pivot) noexcept;
 
+  // v^T D^-1 v and v.weights for v = U^-1 b (a GP's latent variance and
+  // mean take them), each summed in order of the entries.
+  struct SolveProducts {
+    double vv = 0.0;
+    double v_weights = 0.0;
+  };
+  SolveProducts products(std::span<const double> v, std::span<const double> weights) const noexcept;
+
   // Removes row and column `index` of A. The update that restores the
   // triangle is also applied to `weights` = D^-1 U^-1 y (size() entries: the
   // row of y in the factor of [A y; y^T *]), which becomes D'^-1 U'^-1 y' for
   // y without entry `index` (its first size() - 1 entries). If b is given,
   // b <- U'^-1 b (size() - 1 entries) in the same pass over the factor, as
-  // forward_solve() would after the removal.
-  void remove(std::size_t index, std::span<double> weights, std::span<double> b = {}) noexcept;
+  // forward_solve() would after the removal, and the result is
+  // products(b, weights) after it, the same bits (zeros without b).
+  SolveProducts remove(std::size_t index, std::span<double> weights, std::span<double> b = {}) noexcept;
 
   // Reads the lower triangle of an SPD matrix of order n (written through
   // column() after resize()) and overwrites it with U and D. Returns false,
