@@ -64,12 +64,14 @@ void OnlineGp::solve_at(std::span<const double> x) noexcept {
   // v = U^-1 k(s, s*). With K_N + sigma^2 I = U D U^T: k*^T (K + sigma^2 I)^-1 k*
   // = v^T D^-1 v and k*^T (K + sigma^2 I)^-1 h~ = v^T D^-1 U^-1 h~ = v.weights.
   SlidingCholesky::SolveProducts products;
-  if (pending_eviction_) {  // the products summed in the same pass
+  if (pending_eviction_) {  // the products summed, and the row that add() appends written, in the same pass
     products = factor_.remove(*pending_eviction_, weights_, query_solve_);
+    query_row_written_from_ = *pending_eviction_;
     pending_eviction_.reset();
   } else {
     factor_.forward_solve(query_solve_);
     products = factor_.products(query_solve_, weights_);
+    query_row_written_from_ = SlidingCholesky::kNoneWritten;
   }
   query_vv_ = products.vv;
   query_v_solved_ = products.v_weights;
@@ -139,7 +141,7 @@ GpAddResult OnlineGp::add(std::span<const double> x, double y) noexcept {
   jitter_[n] = jitter;
   const double residual = y - query_prior_;                  // h~_n
   weights_[n] = (residual - query_v_solved_) / pivot_sq;     // last entry of D^-1 U^-1 h~
-  factor_.append(query_solve_, pivot_sq);
+  factor_.append(query_solve_, pivot_sq, query_row_written_from_);
   query_valid_ = false;
   ++diagnostics_.added;
 

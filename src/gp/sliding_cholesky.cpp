@@ -169,7 +169,8 @@ template <std::size_t B>
 // `aligned`: the first row t >= B whose entries start a cache line (the
 // same t in every column, w and b; see SlidingCholesky's storage). The new
 // entries of b, 1 / D and weights are final here: their products go into
-// `products` as they come.
+// `products` as they come, and the new row D^-1 b that append() adds next
+// is written below each new column (entry m - k), the storage after its end.
 template <std::size_t B>
 [[gnu::always_inline]] inline void update_columns(double* const* cols, std::size_t j, std::size_t m,
                                                   std::size_t aligned, double* __restrict wr,
@@ -196,7 +197,10 @@ template <std::size_t B>
     z -= c[k].p * weights[j + k];
     weights[j + k - 1] = weights[j + k] + c[k].beta * z;
   }
-  for (std::size_t k = 0; k < B; ++k) add_products(products, bk[k], inverse_pivots[j + k - 1], weights[j + k - 1]);
+  for (std::size_t k = 0; k < B; ++k) {
+    add_products(products, bk[k], inverse_pivots[j + k - 1], weights[j + k - 1]);
+    cols[k][m - k] = bk[k] * inverse_pivots[j + k - 1];
+  }
 }
 
 // Old columns j = first.. of the factor, updated in place by the rank-one
@@ -288,9 +292,9 @@ void SlidingCholesky::backward_solve(std::span<double> b) const noexcept {
   back_substitution(Slots{const_cast<double*>(data_.data()), slots_, head_}, size_, b.data());
 }
 
-void SlidingCholesky::append(std::span<const double> solved, double pivot) noexcept {
+void SlidingCholesky::append(std::span<const double> solved, double pivot, std::size_t written_from) noexcept {
   const std::size_t n = size_;
-  for (std::size_t j = 0; j < n; ++j) column(j)[n - j] = solved[j] * inverse_pivots_[j];
+  for (std::size_t j = 0; j < std::min(written_from, n); ++j) column(j)[n - j] = solved[j] * inverse_pivots_[j];
   column(n)[0] = 1.0;
   inverse_pivots_[n] = 1.0 / pivot;
   size_ = n + 1;

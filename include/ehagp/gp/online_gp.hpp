@@ -150,6 +150,7 @@ class OnlineGp {
   double query_prior_ = 0.0;      // mu(s*)
   double query_vv_ = 0.0;         // v^T D^-1 v
   double query_v_solved_ = 0.0;   // v.weights
+  std::size_t query_row_written_from_ = SlidingCholesky::kNoneWritten;  // see SlidingCholesky::append()
 
   std::optional<SlidingCholesky> check_factor_;  // fresh factor for check_consistency()
   GpDiagnostics diagnostics_;

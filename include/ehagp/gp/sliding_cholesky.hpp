@@ -80,8 +80,11 @@ class SlidingCholesky {
   // Grows A by one row and column a (a_nn its last entry): solved = U^-1 a
   // (size() entries, the column above the diagonal, as forward_solve() gives
   // it) and pivot = a_nn - solved^T D^-1 solved > 0. The new row of U is
-  // D^-1 solved. Requires size() < capacity().
-  void append(std::span<const double> solved, double pivot) noexcept;
+  // D^-1 solved; its entries in columns written_from.. are already in place
+  // when the factor's last change was remove(written_from, weights, solved)
+  // (which writes them; kNoneWritten: none). Requires size() < capacity().
+  static constexpr std::size_t kNoneWritten = static_cast<std::size_t>(-1);
+  void append(std::span<const double> solved, double pivot, std::size_t written_from = kNoneWritten) noexcept;
 
   // v^T D^-1 v and v.weights for v = U^-1 b (a GP's latent variance and
   // mean take them), each summed in order of the entries.
@@ -97,7 +100,9 @@ class SlidingCholesky {
   // y without entry `index` (its first size() - 1 entries). If b is given,
   // b <- U'^-1 b (size() - 1 entries) in the same pass over the factor, as
   // forward_solve() would after the removal, and the result is
-  // products(b, weights) after it, the same bits (zeros without b).
+  // products(b, weights) after it, the same bits (zeros without b); the
+  // entries of the row that append(b, pivot) adds next are then written for
+  // columns index.. (see append()).
   SolveProducts remove(std::size_t index, std::span<double> weights, std::span<double> b = {}) noexcept;
 
   // Reads the lower triangle of an SPD matrix of order n (written through
