@@ -46,7 +46,8 @@ OnlineGp::OnlineGp(std::size_t input_dim, std::size_t capacity,
       weights_(capacity + 1),
       inverse_diagonal_(track_inverse_diagonal_ ? capacity + 1 : 0),
       query_input_(input_dim),
-      query_solve_(capacity + 1),
+      query_storage_(capacity + 1 + SlidingCholesky::kLine),
+      query_solve_(query_storage_.data(), capacity + 1),
       scratch_(capacity + 1) {
   options_.validate();
   if (options_.consistency_check_interval > 0) check_factor_.emplace(capacity + 1);
@@ -60,6 +61,7 @@ void OnlineGp::solve_at(std::span<const double> x) noexcept {
   const std::size_t n = size();
   std::copy(x.begin(), x.end(), query_input_.begin());
   query_prior_ = prior_mean_(x);
+  query_solve_ = {query_storage_.data() + factor_.rhs_line_offset(), capacity_ + 1};
   kernel_.evaluate_against(x.data(), inputs_.data(), n, query_solve_.data());  // k(s, s*)
   // v = U^-1 k(s, s*). With K_N + sigma^2 I = U D U^T: k*^T (K + sigma^2 I)^-1 k*
   // = v^T D^-1 v and k*^T (K + sigma^2 I)^-1 h~ = v^T D^-1 U^-1 h~ = v.weights.

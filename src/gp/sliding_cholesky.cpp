@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <initializer_list>
 #include <utility>
 
@@ -312,7 +313,9 @@ SlidingCholesky::SolveProducts SlidingCholesky::remove(std::size_t index, std::s
   // updated there in place; a column r > 0 is copied out first (its slot
   // takes column r - 1).
   double* u = r == 0 ? old_u[0] + 1 : update_.data() + (head_ + r + 1) % kLine;
-  double* rhs = solve_.data() + (head_ + 1) % kLine;
+  const bool in_place = !b.empty() && reinterpret_cast<std::uintptr_t>(b.data()) % (kLine * sizeof(double)) ==
+                                          rhs_line_offset() * sizeof(double);
+  double* rhs = in_place ? b.data() : solve_.data() + rhs_line_offset();
   if (r != 0) std::copy(old_u[r] + 1, old_u[r] + (n - r), u);
   const double gamma = inverse_pivots_[r];
   const double z = weights[r];
@@ -326,7 +329,7 @@ SlidingCholesky::SolveProducts SlidingCholesky::remove(std::size_t index, std::s
   }
   if (b.empty()) {
     std::fill(rhs, rhs + (n - 1), 0.0);
-  } else {
+  } else if (!in_place) {
     std::copy(b.begin(), b.begin() + static_cast<std::ptrdiff_t>(n - 1), rhs);
   }
   head_ = head_ + 1 == slots_ ? 0 : head_ + 1;
@@ -337,7 +340,7 @@ SlidingCholesky::SolveProducts SlidingCholesky::remove(std::size_t index, std::s
   // Old column j > r is in the slot of new column j - 1.
   update_and_solve(old_u, r + 1, n, u, inverse_pivots_.data(), gamma, weights.data(), z, rhs, p);
   if (b.empty()) return {};
-  std::copy(rhs, rhs + (n - 1), b.begin());
+  if (!in_place) std::copy(rhs, rhs + (n - 1), b.begin());
   return p;
 }
 

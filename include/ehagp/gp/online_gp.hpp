@@ -144,7 +144,10 @@ class OnlineGp {
 
   // The last query: v = U^-1 k(s, s*), shared by mean, variance and the next add().
   std::vector<double> query_input_;
-  std::vector<double> query_solve_;
+  // In query_storage_ (cache-line aligned, a line longer), where the factor's
+  // remove() solves it in place (SlidingCholesky::rhs_line_offset()).
+  std::vector<double, CacheLineAllocator<double>> query_storage_;
+  std::span<double> query_solve_;
   std::vector<double> scratch_;
   bool query_valid_ = false;
   double query_prior_ = 0.0;      // mu(s*)

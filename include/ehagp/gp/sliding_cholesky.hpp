@@ -104,6 +104,10 @@ class SlidingCholesky {
   // entries of the row that append(b, pivot) adds next are then written for
   // columns index.. (see append()).
   SolveProducts remove(std::size_t index, std::span<double> weights, std::span<double> b = {}) noexcept;
+  // remove() solves b where it is, without copying it, when b.data() is this
+  // many doubles past a 64-byte boundary (then b's entries start a cache
+  // line where the factor's rows do); elsewhere it copies b there and back.
+  std::size_t rhs_line_offset() const noexcept { return (head_ + 1) % kLine; }
 
   // Reads the lower triangle of an SPD matrix of order n (written through
   // column() after resize()) and overwrites it with U and D. Returns false,
