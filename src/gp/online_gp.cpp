@@ -39,9 +39,9 @@ OnlineGp::OnlineGp(std::size_t input_dim, std::size_t capacity,
       options_(options),
       capacity_(checked_capacity(capacity)),
       track_inverse_diagonal_(policy_->needs_inverse_diagonal()),
-      inputs_((capacity + 1) * input_dim),
-      targets_(capacity + 1),
-      jitter_(capacity + 1),
+      inputs_(capacity + 1, input_dim),
+      targets_(capacity + 1, 1),
+      jitter_(capacity + 1, 1),
       factor_(capacity + 1),
       weights_(capacity + 1),
       inverse_diagonal_(track_inverse_diagonal_ ? capacity + 1 : 0),
@@ -138,9 +138,9 @@ GpAddResult OnlineGp::add(std::span<const double> x, double y) noexcept {
   const std::size_t n = size();
   if (track_inverse_diagonal_) update_inverse_diagonal_for_append(pivot_sq);
 
-  std::copy(x.begin(), x.end(), inputs_.begin() + static_cast<std::ptrdiff_t>(n * input_dim()));
-  targets_[n] = y;
-  jitter_[n] = jitter;
+  inputs_.push_back(x);  // row n
+  targets_.push_back({&y, 1});
+  jitter_.push_back({&jitter, 1});
   const double residual = y - query_prior_;                  // h~_n
   weights_[n] = (residual - query_v_solved_) / pivot_sq;     // last entry of D^-1 U^-1 h~
   factor_.append(query_solve_, pivot_sq, query_row_written_from_);
@@ -200,17 +200,11 @@ const SlidingCholesky& OnlineGp::factor() noexcept {
 }
 
 void OnlineGp::evict(std::size_t index) noexcept {
-  const std::size_t n = size();
-  const std::size_t d = input_dim();
   if (track_inverse_diagonal_) update_inverse_diagonal_for_removal(index);
   pending_eviction_ = index;  // factor_ and weights_: at the next solve
-  auto close_gap = [&](std::vector<double>& v, std::size_t width) {
-    const auto at = [&](std::size_t i) { return v.begin() + static_cast<std::ptrdiff_t>(i * width); };
-    std::copy(at(index + 1), at(n), at(index));
-  };
-  close_gap(inputs_, d);
-  close_gap(targets_, 1);
-  close_gap(jitter_, 1);
+  inputs_.erase(index);
+  targets_.erase(index);
+  jitter_.erase(index);
   ++diagnostics_.evicted;
 }
 
@@ -235,8 +229,9 @@ double OnlineGp::drift_between(const SlidingCholesky& current, SlidingCholesky& 
   fresh.resize(n);
   for (std::size_t j = 0; j < n; ++j) {  // K_N + sigma^2 I + diag(jitter), eq. (8)
     double* c = fresh.column(j);
-    kernel_.evaluate_against(&inputs_[j * d], &inputs_[j * d], n - j, c);
-    c[0] += noise_variance_ + jitter_[j];
+    const double* xj = inputs_.data() + j * d;
+    kernel_.evaluate_against(xj, xj, n - j, c);
+    c[0] += noise_variance_ + jitter_.data()[j];
   }
   if (!fresh.factorize()) return std::numeric_limits<double>::infinity();
   double max_diff = 0.0;
@@ -265,6 +260,9 @@ double OnlineGp::record_consistency() noexcept {
 
 void OnlineGp::clear() noexcept {
   factor_.clear();
+  inputs_.clear();
+  targets_.clear();
+  jitter_.clear();
   pending_eviction_.reset();
   query_valid_ = false;
   adds_since_check_ = 0;

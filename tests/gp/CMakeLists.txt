@@ -27,3 +27,6 @@ target_link_libraries(basis_regression_test PRIVATE ehagp_gp)
 
 ehagp_add_test(fast_exp_test fast_exp_test.cpp)
 target_link_libraries(fast_exp_test PRIVATE ehagp_gp)
+
+ehagp_add_test(mirrored_rows_test mirrored_rows_test.cpp)
+target_link_libraries(mirrored_rows_test PRIVATE ehagp_gp)

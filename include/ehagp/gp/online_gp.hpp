@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "ehagp/gp/gp_hyperparameters.hpp"
+#include "ehagp/gp/mirrored_rows.hpp"
 #include "ehagp/gp/sliding_cholesky.hpp"
 #include "ehagp/gp/prior_mean.hpp"
 #include "ehagp/gp/rbf_kernel.hpp"
@@ -95,7 +96,7 @@ class OnlineGp {
   // the same order. An eviction reaches the factor at the next triangular
   // solve; factor() applies a pending one first.
   std::span<const double> input(std::size_t i) const noexcept;
-  double target(std::size_t i) const noexcept { return targets_[i]; }
+  double target(std::size_t i) const noexcept { return targets_.data()[i]; }
   const SlidingCholesky& factor() noexcept;
 
   // Refactorizes K_N + sigma_eps^2 I from the stored pairs and returns
@@ -129,11 +130,11 @@ class OnlineGp {
   std::size_t capacity_;
   bool track_inverse_diagonal_;
 
-  // Window, oldest first, capacity + 1 slots (one pair beyond a full window
-  // while the policy chooses which pair to drop).
-  std::vector<double> inputs_;     // row-major, D per pair
-  std::vector<double> targets_;    // h-bar(s_i), eq. (6)
-  std::vector<double> jitter_;     // extra diagonal of a repaired pair
+  // Window, oldest first, capacity + 1 rows (one pair beyond a full window
+  // while the policy chooses which pair to drop); dropping the oldest moves nothing.
+  MirroredRows inputs_;            // D per pair
+  MirroredRows targets_;           // h-bar(s_i), eq. (6)
+  MirroredRows jitter_;            // extra diagonal of a repaired pair
   SlidingCholesky factor_;         // U D U^T = K_N + sigma_eps^2 I + diag(jitter)
   // An eviction leaves the pair's row and column in factor_ (and its entry in
   // weights_) until the next triangular solve, which removes them in the same
