@@ -253,6 +253,17 @@ double SmcController::observed_jerk(double oracle_jerk, double dt) const noexcep
   return 0.0;
 }
 
+std::array<double, 3> SmcController::state_estimate(const ReferenceSample& ref) const noexcept {
+  std::array<double, 3> x_hat{};
+  for (int i = 0; i < 3; ++i) x_hat[i] = differentiator_->estimate(i);
+  if (params_.smc.differentiate == DifferentiatedSignal::kTrackingError) {  // x_hat = x_d + e_hat
+    x_hat[0] += ref.position;
+    x_hat[1] += ref.velocity;
+    x_hat[2] += ref.acceleration;
+  }
+  return x_hat;
+}
+
 double SmcController::f_hat(const std::array<double, 3>& x_hat, const ReferenceSample& ref) const noexcept {
   if (feedforward_) return feedforward_->drift(ref);  // -a^T x_d, eq. (1) on the reference
   if (!params_.nominal_model) return params_.smc.f_hat;
@@ -279,16 +290,16 @@ ControlOutput SmcController::step(const TickInput& in) noexcept {
   diag.b_hat = b_hat_;
   if (!std::isfinite(in.y)) {  // a bad sample: the valve closed (0 V), no state touched
     out.flags |= kFlagBadSample;
-    for (int i = 0; i < 3; ++i) out.x_hat[i] = differentiator_->estimate(i);
     out.ref = reference_.at(in, time.t, out.flags);
+    out.x_hat = state_estimate(out.ref);
     return out;
   }
 
   // Algorithm 1 lines 6-8: reference, tracking errors from the estimates, s (eq. 10).
-  differentiator_->update(in.y, dt);
-  if (jerk_differentiator_) jerk_differentiator_->update(in.y, dt);
-  for (int i = 0; i < 3; ++i) out.x_hat[i] = differentiator_->estimate(i);
   out.ref = reference_.at(in, time.t, out.flags);
+  differentiator_->update(p.differentiate == DifferentiatedSignal::kTrackingError ? in.y - out.ref.position : in.y, dt);
+  if (jerk_differentiator_) jerk_differentiator_->update(in.y, dt);
+  out.x_hat = state_estimate(out.ref);
   const double e = out.x_hat[0] - out.ref.position;
   const double e_dot = out.x_hat[1] - out.ref.velocity;
   const double e_ddot = out.x_hat[2] - out.ref.acceleration;

@@ -46,6 +46,11 @@ constexpr std::array<Named<FeedforwardKind>, 2> kFeedforwardNames{{
     {"model-inverse", FeedforwardKind::kModelInverse},
 }};
 
+constexpr std::array<Named<DifferentiatedSignal>, 2> kDifferentiatedSignalNames{{
+    {"position", DifferentiatedSignal::kPosition},
+    {"tracking-error", DifferentiatedSignal::kTrackingError},
+}};
+
 constexpr std::array<Named<GainRule>, 2> kGainRuleNames{{
     {"paper", GainRule::kPaper},
     {"conformal", GainRule::kConformal},
@@ -72,6 +77,9 @@ std::span<const Named<GpPriorMean>> mode_names(GpPriorMean) noexcept { return kP
 std::span<const Named<GpBasis>> mode_names(GpBasis) noexcept { return kBasisNames; }
 std::span<const Named<BasisLabel>> mode_names(BasisLabel) noexcept { return kBasisLabelNames; }
 std::span<const Named<FeedforwardKind>> mode_names(FeedforwardKind) noexcept { return kFeedforwardNames; }
+std::span<const Named<DifferentiatedSignal>> mode_names(DifferentiatedSignal) noexcept {
+  return kDifferentiatedSignalNames;
+}
 std::span<const Named<GainRule>> mode_names(GainRule) noexcept { return kGainRuleNames; }
 std::span<const Named<ResidualKind>> mode_names(ResidualKind) noexcept { return kResidualNames; }
 std::span<const Named<ServoFeedforward>> mode_names(ServoFeedforward) noexcept { return kServoFeedforwardNames; }

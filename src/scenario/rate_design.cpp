@@ -117,7 +117,12 @@ Scenario envelope_scenario(const Scenario& base, const std::string& name, double
   c.nominal_model = false;
   c.label = LabelSource::kFeedbackError;
   c.gp.prior_mean = GpPriorMean::kZero;
-  c.smc.lambda = r * kEnvelopeLambdaPerOmegaH * omega_h;
+  c.gp.basis = GpBasis::kValve;
+  c.gp.basis_residual_gp = true;
+  c.gp.basis_label = BasisLabel::kFeedbackError;
+  c.gp.basis_noise_std = kEnvelopeBasisNoiseStd;
+  c.smc.lambda = kEnvelopeLambdaPerOmegaH * omega_h;
+  c.smc.differentiate = DifferentiatedSignal::kTrackingError;
   c.differentiator.high_gain_bandwidth_rad_s = r * kEnvelopeObserverPerOmegaH * omega_h;
   c.smc.sliding_bandwidth_rad_s = kEnvelopeSlidingPerOmegaH * omega_h;
   // kappa = eta + beta sigma, beta calibrated to 95 % on the observed residual; phi small so that the

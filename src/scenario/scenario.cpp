@@ -136,10 +136,11 @@ Scenario envelope_rate_scenario(const RateScenario& r) {
   std::ostringstream os;
   os << "The envelope design at " << r.control_rate_hz
      << " Hz with 2 um quantization and 1 um noise on a +-10 V amplifier (docs/envelope.md): model-inverse "
-        "feed-forward of the reference from [nominal] with its dead-zone inverse, the SMC as feedback (lambda = "
+        "feed-forward of the reference from [nominal] with its dead-zone inverse, the SMC as feedback on the "
+        "differentiated tracking error (lambda = "
      << s.controller.smc.lambda << " 1/s, observer " << s.controller.differentiator.high_gain_bandwidth_rad_s
      << " rad/s, sliding bandwidth " << s.controller.smc.sliding_bandwidth_rad_s
-     << " rad/s), the GP on s learning the feedback-error label, kappa = eta + beta sigma calibrated to 95 %; the oracle and d_true are d*, the residual at the reference.";
+     << " rad/s), the valve basis learning the feedback-error label and the GP on s what it misses, kappa = eta + beta sigma calibrated to 95 %; the oracle and d_true are d*, the residual at the reference.";
   s.description = os.str();
   return s;
 }

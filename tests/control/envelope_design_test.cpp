@@ -143,6 +143,47 @@ TEST(EnvelopeOptions, LawAppliesTheInverseAndReportsTheModelResidualBase) {
   EXPECT_NEAR(out.smc.f_hat + c.b_hat() * out.u, 0.0, 1e-12);
 }
 
+// controller.differentiate: fed the reference itself (y = x_d, a 3 Hz cosine), the law that differentiates the
+// tracking error estimates x = x_d and its derivatives exactly (the observer sees 0), so e = s = 0 and the
+// feedback is nothing; the one that differentiates the position lags the cosine by the observer's dynamics:
+// its e_hat'' is the observer's error on x_d'' (here more than 1 % of the cosine's acceleration).
+TEST(EnvelopeOptions, DifferentiatingTheTrackingErrorSeesNoLagOnTheReference) {
+  TrajectoryParams t;
+  t.kind = TrajectoryKind::kCosine;
+  t.amplitude_m = 0.5e-3;
+  t.period_s = 1.0 / 3.0;
+  const double tc = 1e-3;
+  const double w = 2.0 * std::acos(-1.0) * 3.0;
+  double worst_on_error = 0.0;
+  double worst_on_position = 0.0;
+  for (DifferentiatedSignal signal : {DifferentiatedSignal::kTrackingError, DifferentiatedSignal::kPosition}) {
+    ControllerParams p;
+    p.kind = "smc";
+    p.smc.feedforward = FeedforwardKind::kModelInverse;
+    p.smc.differentiate = signal;
+    p.differentiator.kind = DifferentiatorKind::kHighGain;
+    p.differentiator.high_gain_bandwidth_rad_s = 98.0;
+    SmcController c(p, t, tc);
+    double worst = 0.0;
+    for (int k = 0; k < 2000; ++k) {
+      const double time = k * tc;
+      const double y = t.amplitude_m * (1.0 - std::cos(w * time));  // x_d of the cosine, by hand
+      const ControlOutput out = c.step({time, y});
+      if (k < 1000) continue;  // the observer's start-up
+      worst = std::max(worst, std::abs(out.x_hat[2] - out.ref.acceleration));
+      if (signal == DifferentiatedSignal::kTrackingError) {
+        EXPECT_NEAR(out.x_hat[0], y, 1e-15);
+        EXPECT_NEAR(out.x_hat[1], t.amplitude_m * w * std::sin(w * time), 1e-12);
+        EXPECT_NEAR(out.smc.s, 0.0, 1e-9);
+      }
+    }
+    (signal == DifferentiatedSignal::kTrackingError ? worst_on_error : worst_on_position) = worst;
+  }
+  const double acceleration = t.amplitude_m * w * w;
+  EXPECT_LT(worst_on_error, 1e-9 * acceleration);
+  EXPECT_GT(worst_on_position, 0.01 * acceleration);
+}
+
 // ahead() (controller.feedforward_lead_ticks) is the Taylor series with the jerk held: exact on a
 // cubic, checked against the cubic evaluated at t + h by hand.
 TEST(ReferenceAhead, ExactOnACubic) {

@@ -119,6 +119,8 @@ TEST(LearningLabel, ReferenceResidualConvergesOnDstarWhereTheFeedbackErrorDoesNo
   s.plant = test::mismatched_plant();
   ControllerParams& c = s.controller;
   c.label = LabelSource::kReferenceResidual;
+  c.gp.basis = GpBasis::kNone;  // the window GP alone learns, on the position's estimates (the design of session 7)
+  c.smc.differentiate = DifferentiatedSignal::kPosition;
   c.smc.boundary_layer = BoundaryLayer::kLinear;
   c.smc.lambda = 60.0;
   c.smc.sliding_bandwidth_rad_s = 30.0;

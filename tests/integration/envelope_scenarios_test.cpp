@@ -65,6 +65,19 @@ TEST(EnvelopeScenario, LearnsTheMismatchedValveAt1Hz) {
   EXPECT_LT(5.0 * gp.steady_rms_m, smc.steady_rms_m) << "smc " << smc.steady_rms_m << " m, smc-gp " << gp.steady_rms_m;
 }
 
+// At 3 Hz the observer's lag on the reference is what limited the law (57 um RMS at 3 Hz / 50 % on the
+// nominal plant when it differentiated the position, session 7); on the tracking error it tracks to the
+// sensor's noise floor (docs/envelope.md, "The observer on the tracking error").
+TEST(EnvelopeScenario, TheObserverOnTheTrackingErrorTracksAt3Hz) {
+  const double amplitude = 0.5 * 19.8e-3 / (2.0 * std::numbers::pi * 3.0);
+  const Result on_error = run("cobem2019-1khz-envelope", "smc-gp", cosine(3.0, 0.5));
+  const Result on_position =
+      run("cobem2019-1khz-envelope", "smc-gp", join(cosine(3.0, 0.5), {"controller.differentiate=position"}));
+  ASSERT_FALSE(on_error.diverged);
+  EXPECT_LT(on_error.steady_rms_m, 0.005 * amplitude);
+  EXPECT_GT(on_position.steady_rms_m, 5.0 * on_error.steady_rms_m) << on_position.steady_rms_m << " m";
+}
+
 TEST(EnvelopeScenario, TracksTheNominalPlantWithinTwoPercent) {
   for (double f : {0.03, 0.3, 1.0}) {
     const double amplitude = 0.1 * 19.8e-3 / (2.0 * std::numbers::pi * f);

@@ -85,6 +85,8 @@ class SmcController final : public Controller {
 
  private:
   double observed_jerk(double oracle_jerk, double dt) const noexcept;
+  // x, x', x'' from the differentiator: its estimates, or x_d + e_hat (controller.differentiate).
+  std::array<double, 3> state_estimate(const ReferenceSample& ref) const noexcept;
   double f_hat(const std::array<double, 3>& x_hat, const ReferenceSample& ref) const noexcept;
   // f_hat plus, with the model-inverse feed-forward, B(u) - b_hat u (see step()).
   double model_f_hat(double fh, double u, const ModelFeedforward::Gains& gains) const noexcept;

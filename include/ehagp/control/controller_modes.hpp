@@ -76,6 +76,15 @@ enum class FeedforwardKind {
 };
 std::span<const Named<FeedforwardKind>> mode_names(FeedforwardKind) noexcept;
 
+// controller.differentiate: what the differentiator of Algorithm 1 (Levant's, or the high-gain observer) is fed.
+enum class DifferentiatedSignal {
+  kPosition,       // "position": y, so x_hat, x_hat', x_hat'' and e = x_hat - x_d (Algorithm 1 lines 6-7: the paper)
+  // "tracking-error": y - x_d, so e_hat, e_hat', e_hat'' directly and x_hat = x_d + e_hat: the estimator's lag
+  // acts on the error alone, not on the reference the plant follows (docs/envelope.md)
+  kTrackingError,
+};
+std::span<const Named<DifferentiatedSignal>> mode_names(DifferentiatedSignal) noexcept;
+
 // controller.gain_rule: the switching gain kappa of eq. (12) with a compensator.
 enum class GainRule {
   kPaper,      // "paper": kappa = eta + 2 |d_hat| + 2 sigma (Algorithm 1 lines 11-12)

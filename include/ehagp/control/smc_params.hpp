@@ -30,6 +30,9 @@ struct SmcParams {
   // kModelInverse: the feed-forward's reference taken this many ticks ahead (0.5: the middle of the
   // zero-order hold, whose delay is Tc/2), >= 0. 0: at the sample's time.
   double feedforward_lead_ticks = 0.0;
+  // kPosition: the differentiator estimates x, x', x'' from y (the paper). kTrackingError: it estimates
+  // e, e', e'' from y - x_d, and x_hat = x_d + e_hat (the reference's derivatives are exact).
+  DifferentiatedSignal differentiate = DifferentiatedSignal::kPosition;
   // kPaper: kappa = eta + 2|d_hat| + 2 sigma. kConformal: kappa = eta + beta sigma, beta calibrated
   // online to the coverage below (calibrated_gain.hpp).
   GainRule gain_rule = GainRule::kPaper;

@@ -73,16 +73,21 @@ Scenario rate_aware_scenario(const Scenario& base, const std::string& name, doub
 // [nominal] (f_hat = -a^T x_d, the dead-zone inverse) carries the motion; the SMC of eq. (12)
 // is the feedback with gains scaled to the hydraulic mode, measured on the envelope grid at 1 kHz
 // and 500 Hz (r = control rate / kEnvelopeReferenceRateHz, at most 1):
-//   lambda = 0.4 r omega_h, omega_o = r omega_h / 4, omega_s = omega_h / 5;
-// the GP (on s, zero prior) learns the feedback-error label, what the loop adds beyond the model;
+//   lambda = omega_h / 3, omega_o = r omega_h / 4, omega_s = omega_h / 5;
+// the observer differentiates the tracking error y - x_d (controller.differentiate), so its lag acts
+// on the error alone; the valve basis (gp.basis = valve, valve_basis.hpp) learns the valve's gain,
+// edge and bulk-modulus errors from the feedback-error label, what the loop adds beyond the model,
+// and the GP (on s, zero prior) what the basis misses;
 // kappa = eta + beta sigma with beta calibrated online (gain_rule = conformal, calibrated_gain.hpp).
 inline constexpr double kEnvelopeAmplifierV = 10.0;
 inline constexpr double kEnvelopeReferenceRateHz = 1000.0;
-inline constexpr double kEnvelopeLambdaPerOmegaH = 0.4;
+inline constexpr double kEnvelopeLambdaPerOmegaH = 1.0 / 3.0;
 inline constexpr double kEnvelopeObserverPerOmegaH = 0.25;
 inline constexpr double kEnvelopeSlidingPerOmegaH = 0.2;
 // The smallest boundary layer phi, m/s^2: below kappa / omega_s for every kappa the conformal rule gives.
 inline constexpr double kEnvelopeMinimumLayer = 0.01;
+// sigma_n of the basis regression, m/s^3: its gain per pair h'Ph / (h'Ph + sigma_n^2) (docs/envelope.md).
+inline constexpr double kEnvelopeBasisNoiseStd = 1000.0;
 
 // rate_aware_scenario(base, ...) with the envelope design above, named `name`.
 Scenario envelope_scenario(const Scenario& base, const std::string& name, double control_rate_hz,

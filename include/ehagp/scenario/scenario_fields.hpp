@@ -112,6 +112,9 @@ void visit_scenario_fields(Scenario& s, Visitor&& v) {
     "w_0: the dead-zone inverse blends linearly for |w| < w_0, m/s^3, >= 0 (0 = exact; model-inverse)");
   v("controller", "feedforward_lead_ticks", smc.feedforward_lead_ticks,
     "the model-inverse feed-forward's reference this many ticks ahead, >= 0 (0.5: the middle of the zero-order hold)");
+  v("controller", "differentiate", smc.differentiate,
+    "position: the differentiator estimates x, x', x'' from y (the paper) | tracking-error: e, e', e'' from y - x_d, "
+    "x_hat = x_d + e_hat (its lag acts on the error alone)");
   v("controller", "gain_rule", smc.gain_rule,
     "paper: kappa = eta + 2|d_hat| + 2 sigma | conformal: kappa = eta + beta sigma, beta calibrated online");
   v("controller", "coverage", smc.coverage, "target share of |d - d_hat| <= beta sigma, in [0.5, 0.9999] (conformal)");
