@@ -15,6 +15,22 @@ DisturbanceEstimate GpCompensator::estimate(std::span<const double> features, do
   return {p.mean, std::sqrt(std::max(p.latent_variance, 0.0))};
 }
 
+bool OracleCompensator::learn(std::span<const double> features, double label) noexcept {
+  return residual_ != nullptr && residual_->learn(features, label - last_oracle_d_);
+}
+
+DisturbanceEstimate OracleCompensator::estimate(std::span<const double> features, double oracle_d) noexcept {
+  last_oracle_d_ = std::isfinite(oracle_d) ? oracle_d : 0.0;
+  if (residual_ == nullptr) return {oracle_d, 0.0};
+  const DisturbanceEstimate f = residual_->estimate(features, oracle_d);
+  return {oracle_d + f.mean, f.std};
+}
+
+void OracleCompensator::reset() noexcept {
+  last_oracle_d_ = 0.0;
+  if (residual_ != nullptr) residual_->reset();
+}
+
 BasisCompensator::BasisCompensator(const BasisRegression& regression, std::unique_ptr<GpCompensator> residual)
     : regression_(regression), residual_(std::move(residual)) {}
 

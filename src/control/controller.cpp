@@ -168,7 +168,15 @@ SmcController::SmcController(const ControllerParams& params, const TrajectoryPar
   if (params_.label == LabelSource::kJerkDifferentiator) jerk_differentiator_ = make_differentiator(params_.jerk_differentiator);
   switch (compensator_kind_) {
     case CompensatorKind::kNone: compensator_ = std::make_unique<NoCompensator>(); break;
-    case CompensatorKind::kOracle: compensator_ = std::make_unique<OracleCompensator>(); break;
+    case CompensatorKind::kOracle: {
+      const GpCompensatorParams& g = params_.gp;
+      auto gp = params_.oracle_learns ? std::make_unique<GpCompensator>(feature_map_.dim(), g.window, g.hyper,
+                                                                         make_window_policy(g.policy))
+                                      : nullptr;
+      gp_ = gp.get();
+      compensator_ = std::make_unique<OracleCompensator>(std::move(gp));
+      break;
+    }
     case CompensatorKind::kGp: {
       const GpCompensatorParams& g = params_.gp;
       const bool with_gp = g.basis == GpBasis::kNone || g.basis_residual_gp;
@@ -317,7 +325,8 @@ ControlOutput SmcController::step(const TickInput& in) noexcept {
     diag.label = feedback_label(params_.label)
                      ? d_hat_prev_ + p.label_gain * feedback_prev_  // what the loop added beyond the model at k-1
                      : observed_disturbance(observed_jerk(oracle_jerk, dt), f_hat_prev_, b_hat_, u_prev_);  // eq. (11)
-    if (kind == CompensatorKind::kGp && std::isfinite(diag.label)) {
+    if ((kind == CompensatorKind::kGp || (kind == CompensatorKind::kOracle && params_.oracle_learns)) &&
+        std::isfinite(diag.label)) {
       const std::optional<LabelAlignment::Pair> pair = alignment_.offer(diag.label);
       if (pair && compensator_->learn(pair->features, gp_target(pair->label, u_prev_, held_input_prior ? b_hat_ : 0.0))) {
         out.flags |= kFlagGpRepair;

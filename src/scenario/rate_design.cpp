@@ -129,9 +129,11 @@ Scenario envelope_scenario(const Scenario& base, const std::string& name, double
   // layer is kappa / omega_s at every kappa (the sliding gain stays omega_s when kappa is small).
   c.smc.gain_rule = GainRule::kConformal;
   c.smc.phi = kEnvelopeMinimumLayer;
-  // The oracle is the same law fed d*, the exact feed-forward (a bound on what the GP can learn), and
-  // d_true / two_sigma_coverage refer to d* (reference_residual.hpp).
+  // The oracle is the same law fed d*, the exact feed-forward, with its window GP learning what d* leaves
+  // (the hold, the feedback through the true dead zone): the learned law started from the truth, a bound on
+  // what learning can reach. d_true / two_sigma_coverage refer to d* (reference_residual.hpp).
   c.smc.residual = ResidualKind::kReference;
+  c.oracle_learns = true;
   return s;
 }
 

@@ -140,7 +140,7 @@ Scenario envelope_rate_scenario(const RateScenario& r) {
         "differentiated tracking error (lambda = "
      << s.controller.smc.lambda << " 1/s, observer " << s.controller.differentiator.high_gain_bandwidth_rad_s
      << " rad/s, sliding bandwidth " << s.controller.smc.sliding_bandwidth_rad_s
-     << " rad/s), the valve basis learning the feedback-error label and the GP on s what it misses, kappa = eta + beta sigma calibrated to 95 %; the oracle and d_true are d*, the residual at the reference.";
+     << " rad/s), the valve basis learning the feedback-error label and the GP on s what it misses, kappa = eta + beta sigma calibrated to 95 %; d_true is d*, the residual at the reference, and the oracle is the law fed d* with its GP on what d* leaves.";
   s.description = os.str();
   return s;
 }

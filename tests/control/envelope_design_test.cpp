@@ -12,6 +12,7 @@
 
 #include "ehagp/common/field_error.hpp"
 #include "ehagp/control/calibrated_gain.hpp"
+#include "ehagp/control/compensator.hpp"
 #include "ehagp/control/controller.hpp"
 #include "ehagp/control/model_feedforward.hpp"
 #include "ehagp/plant/eha_plant.hpp"
@@ -182,6 +183,41 @@ TEST(EnvelopeOptions, DifferentiatingTheTrackingErrorSeesNoLagOnTheReference) {
   const double acceleration = t.amplitude_m * w * w;
   EXPECT_LT(worst_on_error, 1e-9 * acceleration);
   EXPECT_GT(worst_on_position, 0.01 * acceleration);
+}
+
+// controller.oracle_learns: the oracle adds a window GP that learns label - truth of the label's tick; a second
+// GP fed those differences by hand predicts what the oracle adds to each tick's truth, and the oracle's sigma
+// is that GP's. Without the GP the oracle is the truth alone, sigma 0.
+TEST(OracleCompensator, LearnsWhatTheTruthLeavesInTheLabel) {
+  GpHyperparameters hyper;
+  hyper.noise_std = 0.1;
+  hyper.signal_std = 2.0;
+  hyper.lengthscales = {0.5};
+  OracleCompensator oracle(std::make_unique<GpCompensator>(1, 8, hyper, make_window_policy(WindowPolicyKind::kFifo)));
+  GpCompensator by_hand(1, 8, hyper, make_window_policy(WindowPolicyKind::kFifo));
+  double previous_truth = 0.0;
+  std::array<double, 1> previous_x{0.0};
+  for (int k = 0; k < 30; ++k) {
+    const std::array<double, 1> x{std::sin(0.4 * k)};
+    const double truth = 3.0 * std::cos(0.25 * k);
+    if (k > 0) {
+      const double label = previous_truth + 0.7 * previous_x[0] * previous_x[0];  // the truth misses x^2
+      oracle.learn(previous_x, label);
+      by_hand.learn(previous_x, label - previous_truth);
+    }
+    const DisturbanceEstimate got = oracle.estimate(x, truth);
+    const DisturbanceEstimate want = by_hand.estimate(x, truth);
+    EXPECT_NEAR(got.mean, truth + want.mean, 1e-12) << k;
+    EXPECT_NEAR(got.std, want.std, 1e-12) << k;
+    previous_truth = truth;
+    previous_x = x;
+  }
+  EXPECT_GT(std::abs(oracle.estimate(std::array<double, 1>{0.9}, 0.0).mean), 0.3);  // it learned 0.7 x^2
+  OracleCompensator truth_alone;
+  EXPECT_FALSE(truth_alone.learn(std::array<double, 1>{0.0}, 5.0));
+  const DisturbanceEstimate t = truth_alone.estimate(std::array<double, 1>{0.0}, -4.0);
+  EXPECT_EQ(t.mean, -4.0);
+  EXPECT_EQ(t.std, 0.0);
 }
 
 // ahead() (controller.feedforward_lead_ticks) is the Taylor series with the jerk held: exact on a

@@ -78,6 +78,22 @@ TEST(EnvelopeScenario, TheObserverOnTheTrackingErrorTracksAt3Hz) {
   EXPECT_GT(on_position.steady_rms_m, 5.0 * on_error.steady_rms_m) << on_position.steady_rms_m << " m";
 }
 
+// Issue 22: the oracle (the same law fed d*) must bound the learned law. d* alone lacks what the sampled loop
+// adds (the hold, the feedback through the true dead zone), which the learned law learns: 3.7x worse at
+// 1 Hz / 50 % mismatched and 7.8x at 0.3 Hz / 50 % nominal (session 8). With its GP on what d* leaves
+// (controller.oracle_learns, the envelope scenario's default) it is within 1.1x.
+TEST(EnvelopeScenario, TheOracleBoundsTheLearnedLaw) {
+  for (const auto& [f, plant] : {std::pair{1.0, kMismatch}, std::pair{0.3, std::vector<std::string>{}}}) {
+    const std::vector<std::string> sets = join(cosine(f, 0.5), plant);
+    const Result learned = run("cobem2019-1khz-envelope", "smc-gp", sets);
+    const Result oracle = run("cobem2019-1khz-envelope", "smc-oracle", sets);
+    const Result truth_alone = run("cobem2019-1khz-envelope", "smc-oracle", join(sets, {"controller.oracle_learns=false"}));
+    ASSERT_FALSE(oracle.diverged) << f << " Hz";
+    EXPECT_LE(oracle.steady_rms_m, 1.1 * learned.steady_rms_m) << f << " Hz, learned " << learned.steady_rms_m;
+    EXPECT_GT(truth_alone.steady_rms_m, 2.0 * learned.steady_rms_m) << f << " Hz";
+  }
+}
+
 TEST(EnvelopeScenario, TracksTheNominalPlantWithinTwoPercent) {
   for (double f : {0.03, 0.3, 1.0}) {
     const double amplitude = 0.1 * 19.8e-3 / (2.0 * std::numbers::pi * f);

@@ -40,12 +40,6 @@ class NoCompensator final : public Compensator {
   DisturbanceEstimate estimate(std::span<const double>, double) noexcept override { return {}; }
 };
 
-class OracleCompensator final : public Compensator {
- public:
-  bool learn(std::span<const double>, double) noexcept override { return false; }
-  DisturbanceEstimate estimate(std::span<const double>, double oracle_d) noexcept override { return {oracle_d, 0.0}; }
-};
-
 // Paper, Algorithm 1 lines 9-10 and 16: GP mean and latent std at the current input.
 class GpCompensator final : public Compensator {
  public:
@@ -60,6 +54,21 @@ class GpCompensator final : public Compensator {
 
  private:
   OnlineGp gp_;
+};
+
+// The simulator's true d (the best any compensator could do), optionally with a GP on what it leaves.
+class OracleCompensator final : public Compensator {
+ public:
+  // residual: null for the truth alone; else a window GP that learns label - oracle_d of the label's
+  // tick and is added to it (controller.oracle_learns).
+  explicit OracleCompensator(std::unique_ptr<GpCompensator> residual = nullptr) : residual_(std::move(residual)) {}
+  bool learn(std::span<const double> features, double label) noexcept override;
+  DisturbanceEstimate estimate(std::span<const double> features, double oracle_d) noexcept override;
+  void reset() noexcept override;
+
+ private:
+  std::unique_ptr<GpCompensator> residual_;
+  double last_oracle_d_ = 0.0;  // the truth of the last estimate(): the tick whose label comes next
 };
 
 // GPML section 2.7, g = f + h^T beta: the mean h^T beta_bar with beta's posterior from the recursion

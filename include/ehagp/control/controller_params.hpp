@@ -83,6 +83,11 @@ struct ControllerParams {
   // smc.f_hat and smc.b_hat, so the compensator learns only the residual. The servo
   // loops always design from [nominal].
   bool nominal_model = false;
+  // smc-oracle only. false: d_hat = the simulator's true residual (the truth alone). true: the true
+  // residual plus the window GP of [gp] learning what it leaves in the label (the sampled loop's own
+  // residual: the hold, the feedback through the true dead zone), so that the oracle is the learned law
+  // started from the truth (docs/envelope.md).
+  bool oracle_learns = false;
   EhaParams nominal;
   // Estimates x, x', x'' from the position; default Levant of order 2 with L = 1 m/s^3
   // (about the 99th percentile of |jerk| in closed loop).
