@@ -61,6 +61,17 @@ void MetricsAccumulator::on_tick(const TickRecord& r) {
     max_kappa_ = std::max(max_kappa_, smc.kappa);
     ++with_kappa_;
   }
+  if (r.t >= second_half_from_s_ && std::isfinite(smc.kappa)) {
+    sum_kappa_steady_ += smc.kappa;
+    ++steady_kappa_;
+    const double residual = smc.label - prev_d_hat_;  // what the previous tick's kappa had to bound
+    if (std::isfinite(residual) && std::isfinite(prev_kappa_)) {
+      if (std::abs(residual) <= prev_kappa_) ++kappa_covered_;
+      ++judged_;
+    }
+  }
+  prev_d_hat_ = smc.d_hat;
+  prev_kappa_ = smc.kappa;
   prev_t_ = r.t;
   prev_u_ = u;
   ++rows_;
@@ -91,6 +102,8 @@ Metrics MetricsAccumulator::finish(const RunStatus& status, const std::string& s
   } else if (rows_ > 0) {  // rows of a law without a compensator
     m.rms_disturbance_error = m.two_sigma_coverage = kNone;
   }
+  m.steady_mean_kappa = steady_kappa_ > 0 ? sum_kappa_steady_ / static_cast<double>(steady_kappa_) : kNone;
+  m.kappa_coverage = judged_ > 0 ? static_cast<double>(kappa_covered_) / static_cast<double>(judged_) : kNone;
   m.tv_u_V_per_s = prev_t_ > first_t_ ? total_variation_u_ / (prev_t_ - first_t_) : 0.0;
   // A run that stopped before 5 s has no such error: NaN, written as null.
   m.rms_error_after_5s_m =

@@ -44,11 +44,14 @@ TickRecord tick(double t, double x, double xd, double u, double d_hat, double d_
 //   dd     0.5  -0.5  -0.1   2     0      (d_hat - d)
 //   sigma  0.3   0.25  0     1     0      2 sigma = 0.6, 0.5, 0, 2, 0
 //   kappa  1     5     2     3     4
+//   label  0     2     3.5   2.8   0
 RunRecord hand_record() {
   RunRecord rec;
   rec.ticks = {tick(0, 0.1, 0.0, 1, 0.5, 0.0, 0.3, 1), tick(2, 0.3, 0.1, -1, 1.0, 1.5, 0.25, 5),
                tick(4, 0.2, 0.4, 2, 0.0, 0.1, 0.0, 2), tick(6, 0.5, 0.5, 2, 3.0, 1.0, 1.0, 3),
                tick(8, 0.4, 0.1, 0, -1.0, -1.0, 0.0, 4)};
+  const double labels[] = {0.0, 2.0, 3.5, 2.8, 0.0};
+  for (std::size_t i = 0; i < rec.ticks.size(); ++i) rec.ticks[i].control.smc.label = labels[i];
   rec.status.sqrt_clamps = 7;
   rec.status.gp_repairs = 2;
   rec.status.saturations = 3;
@@ -83,6 +86,11 @@ TEST(ComputeMetrics, HandBuiltRecord) {
   // |dd| <= 2 sigma: 0.5<=0.6 yes, 0.5<=0.5 yes (inclusive), 0.1<=0 no, 2<=2 yes, 0<=0 yes -> 4/5
   EXPECT_EQ(m.two_sigma_coverage, 0.8);
   EXPECT_EQ(m.max_kappa, 5.0);
+  // The second half is t >= 4 (half the last tick's time): mean kappa (2 + 3 + 4) / 3 = 3. Its residuals
+  // label_k - d_hat_(k-1) against kappa_(k-1): t = 4: 3.5 - 1 = 2.5 <= 5 yes; t = 6: 2.8 - 0 = 2.8 <= 2 no;
+  // t = 8: |0 - 3| = 3 <= 3 yes (inclusive) -> 2 / 3.
+  EXPECT_EQ(m.steady_mean_kappa, 3.0);
+  EXPECT_EQ(m.kappa_coverage, 2.0 / 3.0);
   EXPECT_EQ(m.sqrt_clamps, 7U);
   EXPECT_EQ(m.gp_repairs, 2U);
   EXPECT_EQ(m.saturations, 3U);

@@ -36,6 +36,8 @@ struct Metrics {
   double rms_disturbance_error = 0.0;  // d_hat - d_true, m/s^3
   double two_sigma_coverage = 0.0;     // share of ticks with |d_true - d_hat| <= 2 sigma_d
   double max_kappa = 0.0;              // m/s^3
+  double steady_mean_kappa = 0.0;      // mean kappa_k over the second half, m/s^3
+  double kappa_coverage = 0.0;         // second half: share of ticks with |label_k - d_hat_(k-1)| <= kappa_(k-1)
   double reference_envelope_ratio = 0.0;  // the reference's demand over the envelope (envelope_check.hpp)
   std::uint64_t sqrt_clamps = 0;
   std::uint64_t gp_repairs = 0;
@@ -101,6 +103,17 @@ void visit_metrics(M& m, Visitor&& v) {
               .label = "2 sigma coverage"},
     m.two_sigma_coverage);
   v(FieldSpec{.name = "max_kappa", .unit = "m/s^3", .doc = "max of the switching gain kappa_k; null for a law without one"}, m.max_kappa);
+  v(FieldSpec{.name = "steady_mean_kappa", .unit = "m/s^3",
+              .doc = "mean of the switching gain kappa_k over the second half of the planned run; null for a law without "
+                     "one or a run that ended before",
+              .label = "mean kappa 2nd half", .shown_unit = "m/s^3"},
+    m.steady_mean_kappa);
+  v(FieldSpec{.name = "kappa_coverage", .unit = "1",
+              .doc = "over the second half, the share of ticks whose observed residual |label_k - d_hat_(k-1)| the "
+                     "previous tick's switching gain kappa_(k-1) bounded (eta included: the sliding condition's "
+                     "margin, what gain_rule = conformal calibrates; docs/envelope.md); null for a law without one",
+              .label = "kappa coverage"},
+    m.kappa_coverage);
   v(FieldSpec{.name = "reference_envelope_ratio", .unit = "1",
               .doc = "the reference's peak speed per direction and peak acceleration over the envelope's v_max and "
                      "a_max, the largest (> 1: outside; docs/envelope.md); null for an external reference",
@@ -158,6 +171,11 @@ class MetricsAccumulator final : public TickSink {
   std::uint64_t covered_ = 0;  // rows with |d_hat - d_true| <= 2 sigma_d
   std::uint64_t estimated_ = 0;   // rows with a finite d_hat - d_true (a law with a compensator)
   std::uint64_t with_kappa_ = 0;  // rows with a switching gain
+  std::uint64_t steady_kappa_ = 0;   // second-half rows with a switching gain
+  std::uint64_t judged_ = 0;         // second-half rows with a label and a previous kappa
+  std::uint64_t kappa_covered_ = 0;  // of those, |label - previous d_hat| <= previous kappa
+  double sum_kappa_steady_ = 0.0;
+  double prev_d_hat_ = std::numeric_limits<double>::quiet_NaN(), prev_kappa_ = std::numeric_limits<double>::quiet_NaN();
   double sum_e2_ = 0.0, sum_e2_late_ = 0.0, sum_e2_steady_ = 0.0, sum_u2_ = 0.0, sum_dd2_ = 0.0;
   double max_abs_e_ = 0.0, max_abs_u_ = 0.0, max_kappa_ = 0.0;
   double itae_ = 0.0, total_variation_u_ = 0.0;
