@@ -128,7 +128,8 @@ std::string csv_text(const std::vector<Cell>& cells) {
                               "duration_s", "controller", "status", "rms_error_second_half_m", "relative_error",
                               "rms_error_m", "max_abs_u_V", "tv_u_V_per_s", "saturated_share",
                               "reference_envelope_ratio", "mc_draws", "mc_diverged", "mc_failed",
-                              "mc_median_relative_error", "mc_p95_relative_error"});
+                              "mc_median_relative_error", "mc_p95_relative_error", "kappa_coverage",
+                              "steady_mean_kappa"});
   for (const Cell& c : cells) {
     if (!c.done) continue;
     const EnvelopePoint& p = *c.point;
@@ -140,7 +141,8 @@ std::string csv_text(const std::vector<Cell>& cells) {
                      number(m.max_abs_u_V), number(m.tv_u_V_per_s), number(m.saturated_share),
                      number(m.reference_envelope_ratio), std::to_string(c.montecarlo.runs.size()),
                      std::to_string(mc_diverged(c)), std::to_string(c.montecarlo.failed),
-                     mc.n > 0 ? number(mc.median) : "", mc.n > 0 ? number(mc.p95) : ""});
+                     mc.n > 0 ? number(mc.median) : "", mc.n > 0 ? number(mc.p95) : "", number(m.kappa_coverage),
+                     number(m.steady_mean_kappa)});
   }
   return out;
 }
