@@ -34,7 +34,7 @@ std::array<double, kValveBasisSize * kValveBasisSize> valve_prior_covariance(dou
   std::array<double, kValveBasisSize * kValveBasisSize> cov{};
   std::size_t k = 0;  // row by row
   for (std::size_t i = 0; i < kValveBasisSize; ++i) {
-    for (std::size_t j = 0; j < kValveBasisSize; ++j) cov[k++] = corr[i][j] * sd[i] * sd[j];
+    for (std::size_t j = 0; j < kValveBasisSize; ++j) cov[k++] = corr[i][j] * (sd[i] * sd[j]);  // symmetric to the bit
   }
   return cov;
 }

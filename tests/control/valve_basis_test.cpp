@@ -192,6 +192,20 @@ TEST(ValveBasis, ThePriorCorrelationsAreThoseOfTheMonteCarloPlants) {
   EXPECT_NO_THROW(BasisRegression(n, zero, prior, 1.0, 0.0));  // positive definite
 }
 
+// Any gp.basis_prior_std > 0 gives a covariance symmetric to the bit, which BasisRegression accepts (0.3 was
+// refused as "not symmetric" when each entry multiplied corr * sd_i * sd_j in row order).
+TEST(ValveBasis, PriorCovarianceIsSymmetricForAnyStd) {
+  constexpr std::size_t n = kValveBasisSize;
+  const std::array<double, n> zero{};
+  for (double std : {0.01, 0.1, 0.3, 0.7, 1.9, 123.4}) {
+    const std::array<double, n * n> prior = valve_prior_covariance(std);
+    for (std::size_t i = 0; i < n; ++i) {
+      for (std::size_t j = 0; j < n; ++j) EXPECT_EQ(prior[i * n + j], prior[j * n + i]) << std << ": " << i << ", " << j;
+    }
+    EXPECT_NO_THROW(BasisRegression(n, zero, prior, 1.0, 0.0)) << std;
+  }
+}
+
 // docs/envelope.md's basis design at 0.1 Hz / 50 % of the mismatched plant's envelope (30 s).
 Scenario basis_design(double prior_std, double drift) {
   Scenario s = builtin_scenario("cobem2019-1khz-envelope");
