@@ -121,6 +121,8 @@ Scenario envelope_scenario(const Scenario& base, const std::string& name, double
   c.gp.basis_residual_gp = true;
   c.gp.basis_label = BasisLabel::kFeedbackError;
   c.gp.basis_noise_std = kEnvelopeBasisNoiseStd;
+  c.gp.basis_prior_std = kEnvelopeBasisPriorStd;
+  c.gp.basis_drift = kEnvelopeBasisDrift;
   c.smc.lambda = kEnvelopeLambdaPerOmegaH * omega_h;
   c.smc.differentiate = DifferentiatedSignal::kTrackingError;
   c.differentiator.high_gain_bandwidth_rad_s = r * kEnvelopeObserverPerOmegaH * omega_h;

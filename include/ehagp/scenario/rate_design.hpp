@@ -86,8 +86,12 @@ inline constexpr double kEnvelopeObserverPerOmegaH = 0.25;
 inline constexpr double kEnvelopeSlidingPerOmegaH = 0.2;
 // The smallest boundary layer phi, m/s^2: below kappa / omega_s for every kappa the conformal rule gives.
 inline constexpr double kEnvelopeMinimumLayer = 0.01;
-// sigma_n of the basis regression, m/s^3: its gain per pair h'Ph / (h'Ph + sigma_n^2) (docs/envelope.md).
+// The basis regression (docs/envelope.md): sigma_n, m/s^3 (its gain per pair h'Ph / (h'Ph + sigma_n^2)); the
+// prior std of the relative gain errors (0.3: a valve 30 % off is one sigma, the +-20 % of the Monte Carlo set
+// well inside); a slow random walk per sqrt(s), which lets beta follow a plant that drifts.
 inline constexpr double kEnvelopeBasisNoiseStd = 1000.0;
+inline constexpr double kEnvelopeBasisPriorStd = 0.3;
+inline constexpr double kEnvelopeBasisDrift = 0.01;
 
 // rate_aware_scenario(base, ...) with the envelope design above, named `name`.
 Scenario envelope_scenario(const Scenario& base, const std::string& name, double control_rate_hz,
