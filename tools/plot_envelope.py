@@ -39,7 +39,7 @@ def main(argv):
     controllers = list(dict.fromkeys(r["controller"] for r in rows))
     cosines = [r for r in rows if r["kind"] == "cosine"]
     steps = [r for r in rows if r["kind"] == "step"]
-    fig = figure(7.0, 3.2, left=0.6, right=0.12, bottom=0.55, top=0.3, wspace=0.3)
+    fig = figure(7.0, 3.9, left=0.6, right=0.12, bottom=1.25, top=0.3, wspace=0.3)
     ax, axs = fig.subplots(1, 2, gridspec_kw={"width_ratios": [3, 1]})
     freqs = np.array(sorted({number(r["frequency_hz"]) for r in cosines}))
     a_max = {number(r["frequency_hz"]): number(r["amplitude_max_m"]) for r in cosines}
@@ -84,7 +84,9 @@ def main(argv):
     ax.set_ylabel("steady-state RMS error (mm)")
     ax.set_title("tracking Bode plot: x_d = A (1 - cos 2 pi f t)")
     ax.grid(True, which="both", lw=0.3, alpha=0.5)
-    ax.legend(loc="lower left", ncol=2, fontsize=6)
+    # Below both panels: inside, it would hide the lowest curves (a good controller's).
+    handles, labels = ax.get_legend_handles_labels()
+    fig.legend(handles, labels, loc="lower center", ncol=4, fontsize=6, frameon=False)
     step_labels = list(dict.fromkeys(r["point"] for r in steps))
     axs.set_xticks(range(len(step_labels)), [s.replace("step ", "") for s in step_labels], rotation=20)
     axs.set_yscale("log")
