@@ -168,7 +168,15 @@ SmcController::SmcController(const ControllerParams& params, const TrajectoryPar
   if (params_.label == LabelSource::kJerkDifferentiator) jerk_differentiator_ = make_differentiator(params_.jerk_differentiator);
   switch (compensator_kind_) {
     case CompensatorKind::kNone: compensator_ = std::make_unique<NoCompensator>(); break;
-    case CompensatorKind::kOracle: compensator_ = std::make_unique<OracleCompensator>(); break;
+    case CompensatorKind::kOracle: {
+      const GpCompensatorParams& g = params_.gp;
+      auto gp = params_.oracle_learns ? std::make_unique<GpCompensator>(feature_map_.dim(), g.window, g.hyper,
+                                                                         make_window_policy(g.policy))
+                                      : nullptr;
+      gp_ = gp.get();
+      compensator_ = std::make_unique<OracleCompensator>(std::move(gp));
+      break;
+    }
     case CompensatorKind::kGp: {
       const GpCompensatorParams& g = params_.gp;
       const bool with_gp = g.basis == GpBasis::kNone || g.basis_residual_gp;
@@ -253,6 +261,17 @@ double SmcController::observed_jerk(double oracle_jerk, double dt) const noexcep
   return 0.0;
 }
 
+std::array<double, 3> SmcController::state_estimate(const ReferenceSample& ref) const noexcept {
+  std::array<double, 3> x_hat{};
+  for (int i = 0; i < 3; ++i) x_hat[i] = differentiator_->estimate(i);
+  if (params_.smc.differentiate == DifferentiatedSignal::kTrackingError) {  // x_hat = x_d + e_hat
+    x_hat[0] += ref.position;
+    x_hat[1] += ref.velocity;
+    x_hat[2] += ref.acceleration;
+  }
+  return x_hat;
+}
+
 double SmcController::f_hat(const std::array<double, 3>& x_hat, const ReferenceSample& ref) const noexcept {
   if (feedforward_) return feedforward_->drift(ref);  // -a^T x_d, eq. (1) on the reference
   if (!params_.nominal_model) return params_.smc.f_hat;
@@ -279,16 +298,16 @@ ControlOutput SmcController::step(const TickInput& in) noexcept {
   diag.b_hat = b_hat_;
   if (!std::isfinite(in.y)) {  // a bad sample: the valve closed (0 V), no state touched
     out.flags |= kFlagBadSample;
-    for (int i = 0; i < 3; ++i) out.x_hat[i] = differentiator_->estimate(i);
     out.ref = reference_.at(in, time.t, out.flags);
+    out.x_hat = state_estimate(out.ref);
     return out;
   }
 
   // Algorithm 1 lines 6-8: reference, tracking errors from the estimates, s (eq. 10).
-  differentiator_->update(in.y, dt);
-  if (jerk_differentiator_) jerk_differentiator_->update(in.y, dt);
-  for (int i = 0; i < 3; ++i) out.x_hat[i] = differentiator_->estimate(i);
   out.ref = reference_.at(in, time.t, out.flags);
+  differentiator_->update(p.differentiate == DifferentiatedSignal::kTrackingError ? in.y - out.ref.position : in.y, dt);
+  if (jerk_differentiator_) jerk_differentiator_->update(in.y, dt);
+  out.x_hat = state_estimate(out.ref);
   const double e = out.x_hat[0] - out.ref.position;
   const double e_dot = out.x_hat[1] - out.ref.velocity;
   const double e_ddot = out.x_hat[2] - out.ref.acceleration;
@@ -306,7 +325,8 @@ ControlOutput SmcController::step(const TickInput& in) noexcept {
     diag.label = feedback_label(params_.label)
                      ? d_hat_prev_ + p.label_gain * feedback_prev_  // what the loop added beyond the model at k-1
                      : observed_disturbance(observed_jerk(oracle_jerk, dt), f_hat_prev_, b_hat_, u_prev_);  // eq. (11)
-    if (kind == CompensatorKind::kGp && std::isfinite(diag.label)) {
+    if ((kind == CompensatorKind::kGp || (kind == CompensatorKind::kOracle && params_.oracle_learns)) &&
+        std::isfinite(diag.label)) {
       const std::optional<LabelAlignment::Pair> pair = alignment_.offer(diag.label);
       if (pair && compensator_->learn(pair->features, gp_target(pair->label, u_prev_, held_input_prior ? b_hat_ : 0.0))) {
         out.flags |= kFlagGpRepair;

@@ -117,16 +117,25 @@ Scenario envelope_scenario(const Scenario& base, const std::string& name, double
   c.nominal_model = false;
   c.label = LabelSource::kFeedbackError;
   c.gp.prior_mean = GpPriorMean::kZero;
-  c.smc.lambda = r * kEnvelopeLambdaPerOmegaH * omega_h;
+  c.gp.basis = GpBasis::kValve;
+  c.gp.basis_residual_gp = true;
+  c.gp.basis_label = BasisLabel::kFeedbackError;
+  c.gp.basis_noise_std = kEnvelopeBasisNoiseStd;
+  c.gp.basis_prior_std = kEnvelopeBasisPriorStd;
+  c.gp.basis_drift = kEnvelopeBasisDrift;
+  c.smc.lambda = kEnvelopeLambdaPerOmegaH * omega_h;
+  c.smc.differentiate = DifferentiatedSignal::kTrackingError;
   c.differentiator.high_gain_bandwidth_rad_s = r * kEnvelopeObserverPerOmegaH * omega_h;
   c.smc.sliding_bandwidth_rad_s = kEnvelopeSlidingPerOmegaH * omega_h;
   // kappa = eta + beta sigma, beta calibrated to 95 % on the observed residual; phi small so that the
   // layer is kappa / omega_s at every kappa (the sliding gain stays omega_s when kappa is small).
   c.smc.gain_rule = GainRule::kConformal;
   c.smc.phi = kEnvelopeMinimumLayer;
-  // The oracle is the same law fed d*, the exact feed-forward (a bound on what the GP can learn), and
-  // d_true / two_sigma_coverage refer to d* (reference_residual.hpp).
+  // The oracle is the same law fed d*, the exact feed-forward, with its window GP learning what d* leaves
+  // (the hold, the feedback through the true dead zone): the learned law started from the truth, a bound on
+  // what learning can reach. d_true / two_sigma_coverage refer to d* (reference_residual.hpp).
   c.smc.residual = ResidualKind::kReference;
+  c.oracle_learns = true;
   return s;
 }
 
