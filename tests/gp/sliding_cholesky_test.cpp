@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
+#include <cmath>
 #include <cstdint>
 #include <random>
 #include <vector>
@@ -208,6 +209,44 @@ TEST(SlidingCholesky, EveryRowStartsACacheLineInAllColumnsAtOnce) {
     }
     f.append(row, 1.0);
     f.remove(0, weights);
+  }
+}
+
+TEST(SlidingCholesky, BothPassWidthsGiveTheBitsOfAPlainSolve) {
+  // Orders below and from kWidePassFrom (the pass in 256- and 512-bit vectors
+  // on AVX-512 CPUs): the solve fused with remove(0) and its products equal,
+  // bit for bit, remove(0) followed by forward_solve() and products(), on a
+  // squared-exponential kernel matrix (inputs 0.01 apart, lengthscale 1, noise 0.1).
+  for (const std::size_t order : {std::size_t{61}, SlidingCholesky::kWidePassFrom + 5}) {
+    SCOPED_TRACE(order);
+    SlidingCholesky fused(order);
+    fused.resize(order);
+    for (std::size_t j = 0; j < order; ++j) {
+      double* c = fused.column(j);
+      for (std::size_t i = j; i < order; ++i) {
+        const double d = 0.01 * static_cast<double>(i - j);
+        c[i - j] = std::exp(-0.5 * d * d) + (i == j ? 0.01 : 0.0);
+      }
+    }
+    ASSERT_TRUE(fused.factorize());
+    SlidingCholesky plain = fused;
+    std::vector<double> weights_fused(order), b_fused(order);
+    for (std::size_t i = 0; i < order; ++i) {
+      weights_fused[i] = std::sin(0.1 * static_cast<double>(i));
+      b_fused[i] = std::cos(0.07 * static_cast<double>(i));
+    }
+    std::vector<double> weights_plain = weights_fused, b_plain = b_fused;
+    const SlidingCholesky::SolveProducts p_fused = fused.remove(0, weights_fused, b_fused);
+    plain.remove(0, weights_plain);
+    plain.forward_solve(b_plain);
+    const SlidingCholesky::SolveProducts p_plain = plain.products(b_plain, weights_plain);
+    for (std::size_t i = 0; i + 1 < order; ++i) {
+      ASSERT_EQ(b_fused[i], b_plain[i]) << i;
+      ASSERT_EQ(weights_fused[i], weights_plain[i]) << i;
+    }
+    EXPECT_EQ(p_fused.vv, p_plain.vv);
+    EXPECT_EQ(p_fused.v_weights, p_plain.v_weights);
+    EXPECT_TRUE(std::isfinite(p_fused.vv) && p_fused.vv > 0.0);
   }
 }
 

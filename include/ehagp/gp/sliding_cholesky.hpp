@@ -54,6 +54,11 @@ struct CacheLineAllocator {
 class SlidingCholesky {
  public:
   static constexpr std::size_t kLine = 8;  // doubles per cache line
+  // From this order on, remove()'s pass runs in 512-bit vectors on AVX-512
+  // CPUs, below it in 256-bit ones: on Zen 4 the 256-bit loop is faster while
+  // the factor comes from the caches (1.11x at N = 1000, 1.03x at 1600), the
+  // 512-bit one once it comes from memory (1.10x at N = 2000); the same bits.
+  static constexpr std::size_t kWidePassFrom = 1792;
 
   explicit SlidingCholesky(std::size_t capacity);
 
