@@ -36,14 +36,15 @@ except ImportError:
 from matplotlib.backends.backend_agg import FigureCanvasAgg  # noqa: E402
 from matplotlib.figure import Figure  # noqa: E402
 import numpy as np  # noqa: E402
+from png_file import png_bytes  # noqa: E402
 
 DPI = 200
 
 matplotlib.rcParams.update({"font.size": 8, "axes.labelsize": 8, "legend.fontsize": 7, "xtick.labelsize": 7,
                             "ytick.labelsize": 7, "lines.linewidth": 1.0, "axes.linewidth": 0.6,
                             "legend.framealpha": 0.85, "axes.formatter.limits": (-3, 4), "pdf.fonttype": 3})
-# No timestamp in a PDF and no version string in either format: the same data give the same bytes.
-METADATA = {".pdf": {"CreationDate": None, "Producer": None, "Creator": None}, ".png": {"Software": None}}
+# No timestamp and no version string in a PDF (nor in a PNG: png_file.py writes none): the same data, the same bytes.
+METADATA = {"CreationDate": None, "Producer": None, "Creator": None}
 
 
 class OutputError(Exception):
@@ -107,20 +108,39 @@ def output_target(path):
                       "a FIFO or a character device such as /dev/null")
 
 
+def _png(fig, dpi):
+    """The figure drawn on its Agg canvas at dpi, as PNG bytes (png_file.py: what savefig's PNG holds, faster)."""
+    kept = fig.dpi
+    fig.dpi = dpi
+    try:
+        fig.canvas.draw()
+        return png_bytes(fig.canvas.buffer_rgba(), dpi)
+    finally:
+        fig.dpi = kept
+
+
 def save(fig, *paths, dpi=DPI):
     """Writes the figure to each path, its format from the suffix (.pdf, else PNG: /dev/null has none), by
     output_target's rule: a killed or interrupted run never leaves a half-written figure or a .partial behind."""
     for path in paths:
-        fmt = ".pdf" if str(path).lower().endswith(".pdf") else ".png"
+        pdf = str(path).lower().endswith(".pdf")
         target, atomic = output_target(path)
-        options = dict(dpi=dpi, format=fmt[1:], metadata=METADATA.get(fmt))
+        if pdf:
+            def write(f):
+                fig.savefig(f, dpi=dpi, format="pdf", metadata=METADATA)
+        else:
+            data = _png(fig, dpi)
+
+            def write(f):
+                f.write(data)
         if not atomic:
             with open(target, "ab") as f:
-                fig.savefig(f, **options)
+                write(f)
             continue
         partial = f"{target}.partial"
         try:
-            fig.savefig(partial, **options)
+            with open(partial, "wb") as f:
+                write(f)
             os.replace(partial, target)
         except BaseException:
             try:

@@ -23,6 +23,7 @@ import sys
 
 import figure_setup  # noqa: I100  (first: exits 3 without matplotlib)
 from figure_setup import figure, save, set_ylim
+import matplotlib
 import numpy as np
 from run_logs import RunError, controller_kinds, diverged, kind_style, load_run, readable
 
@@ -31,6 +32,9 @@ REFERENCE = dict(color="k", lw=0.9, ls=(0, (4, 2)), zorder=5)  # dashed, on top 
 WIDTH = 3.5  # in, one paper column
 ZOOM_S = 2.0  # length of the window of fig3b's second panel
 VISIBLE = 0.01  # a band narrower than this share of its panel's height cannot be seen
+# Titles at the top of their axes, not placed by a search over the tick labels above them at each draw (about 7 % of the
+# drawing time): the only titles here are the insets', whose log y-axes have no offset text to dodge.
+matplotlib.rcParams["axes.titley"] = 1.0
 
 
 def load(folder):
