@@ -6,6 +6,7 @@ that ignore a blow-up, the save under round two's output rule, and the exit stat
 Importing it without matplotlib prints how to install it and exits with status 3 (NO_MATPLOTLIB), which ehagp
 reports as "figures skipped", so ehagp starts no separate probe.
 """
+import functools
 import gc
 import os
 import signal
@@ -29,12 +30,14 @@ for _sig in (signal.SIGTERM, signal.SIGHUP):
 
 try:
     import matplotlib
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+    from matplotlib.figure import Figure
 except ImportError:
     print(f"{os.path.basename(sys.argv[0])}: matplotlib is missing: apt-get install python3-matplotlib",
           file=sys.stderr)
     sys.exit(NO_MATPLOTLIB)
-from matplotlib.backends.backend_agg import FigureCanvasAgg  # noqa: E402
-from matplotlib.figure import Figure  # noqa: E402
+except KeyboardInterrupt:  # while loading, before any figure (ehagp starts a script before its runs): nothing to say
+    os._exit(INTERRUPTED)
 import numpy as np  # noqa: E402
 from png_file import png_bytes  # noqa: E402
 
@@ -219,15 +222,24 @@ def deal(jobs, count):
     return [[jobs[i][1] for i in sorted(share)] for share in shares if share]
 
 
-def _warm():
-    """Loads what the first drawing of a process loads (the font, the mathtext parser), so that forked copies
-    share it instead of each loading its own."""
+@functools.cache
+def warm():
+    """Loads what the first drawing of a process loads (the font, the mathtext parser), once: forked copies then share
+    it instead of each loading its own, and a script started before its data (wait_for_go) loads it meanwhile."""
     fig = figure(1.0, 1.0, left=0.2, right=0.1, bottom=0.2, top=0.1)
     ax = fig.subplots()
     ax.plot([0.0, 1.0], [0.0, 1.0], label=r"$\hat d$")
     ax.set_ylabel(r"d (m/s$^3$)")
     ax.legend()
     fig.canvas.draw()
+
+
+def wait_for_go(fd):
+    """Waits for one byte on the inherited file descriptor fd, which ehagp writes when the runs whose figures this
+    script draws are done (it starts the script first, so that matplotlib loads while they compute): True on the byte,
+    False when fd reaches its end without one (the runs failed or were stopped: nothing to draw)."""
+    with os.fdopen(fd, "rb", buffering=0) as f:  # OSError for a descriptor this process does not have
+        return f.read(1) != b""
 
 
 def draw_shared(jobs):
@@ -237,13 +249,14 @@ def draw_shared(jobs):
         return lambda: max([work() or 0 for work in works])
     shares = deal(jobs, min(processes(), len(jobs)))
     if len(shares) > 1:
-        _warm()
+        warm()
     return in_parallel(*[share(works) for works in shares]) if jobs else 0
 
 
 def run(main, *args):
-    """sys.exit(main(*args)), with an interruption (SIGINT, SIGTERM, SIGHUP) as exit status 130 and an OutputError as
-    its message and status 2."""
+    """Exits with main(*args)'s status, an interruption (SIGINT, SIGTERM, SIGHUP) as exit status 130 and an OutputError
+    as its message and status 2. Every figure is written and closed by then: the exit skips the interpreter's teardown
+    of matplotlib's objects (20-40 ms)."""
     name = os.path.basename(sys.argv[0]).removesuffix(".py")
     try:
         status = main(*args)
@@ -253,4 +266,6 @@ def run(main, *args):
     except OutputError as e:
         print(f"{name}: {e}", file=sys.stderr)
         status = BAD_OUTPUT
-    sys.exit(status)
+    sys.stdout.flush()
+    sys.stderr.flush()
+    os._exit(status or 0)

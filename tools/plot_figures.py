@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """The paper's Figures 2 and 3 from output folders of `ehagp compare`, drawn by one process per processor.
 
-Usage: /usr/bin/python3 tools/plot_figures.py DIR... [--out OUTDIR] [--zoom T0] [--pdf]
+Usage: /usr/bin/python3 tools/plot_figures.py DIR... [--out OUTDIR] [--zoom T0] [--pdf] [--wait-fd FD]
 
 Each DIR holds <controller>/log.csv and <controller>/metrics.json for any of the controller kinds (ehagp schema --json). Writes into
 OUTDIR (default DIR; --out only with one DIR), each as .png (and .pdf with --pdf), the figures shared among this
@@ -215,9 +215,23 @@ def main():
     p.add_argument("--zoom", type=float, default=10.0, metavar="T0",
                    help=f"start of fig3b's {ZOOM_S:g} s window, s (default: 10)")
     p.add_argument("--pdf", action="store_true", help="also write each figure as .pdf")
+    p.add_argument("--wait-fd", type=int, metavar="FD",
+                   help="before reading the logs, wait for a byte on the inherited file descriptor FD (ehagp starts "
+                        "this script while its runs compute and writes it when they are done); FD's end without one: "
+                        "nothing drawn, exit status 0")
     a = p.parse_args()
     if a.out and len(a.dirs) > 1:
         p.error("--out takes one DIR: each DIR's figures go into it")
+    if a.wait_fd is not None:
+        try:
+            controller_kinds()  # `ehagp schema --json`, and the first drawing's loads, while the runs compute
+            figure_setup.warm()
+            if not figure_setup.wait_for_go(a.wait_fd):
+                return 0
+        except KeyboardInterrupt:  # the runs were stopped: nothing drawn, and ehagp says so
+            return figure_setup.INTERRUPTED
+        except OSError as e:
+            p.error(f"--wait-fd {a.wait_fd}: {e.strerror}: give a file descriptor this process inherited, open to read")
 
     def say(message):
         print(f"plot_figures: {message}", file=sys.stderr)

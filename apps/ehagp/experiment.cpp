@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <optional>
 #include <sstream>
 #include <string_view>
 
@@ -20,6 +21,25 @@
 
 namespace ehagp::cli {
 namespace fs = std::filesystem;
+
+namespace {
+
+// tools/plot_figures.py's arguments for the figures of these compare folders.
+std::vector<std::string> figure_args(const std::vector<std::string>& dirs, Figures formats) {
+  std::vector<std::string> args = dirs;
+  if (formats == Figures::kPngPdf) args.emplace_back("--pdf");
+  return args;
+}
+
+// r, with where the figures went said on log when they were drawn.
+FigureResult figures_written(const std::vector<std::string>& dirs, FigureResult r, std::ostream& log) {
+  if (r == FigureResult::kDrawn) {
+    for (const std::string& dir : dirs) log << "figures: written to " << dir << "\n";
+  }
+  return r;
+}
+
+}  // namespace
 
 std::vector<RolePath> run_folder_files(const std::string& dir) {
   std::vector<RolePath> out;
@@ -83,6 +103,13 @@ CompareResult compare_to_dir(const Scenario& scenario, const std::string& dir, c
     for (const char* ext : {".png", ".pdf"}) fs::remove(fs::path(dir) / (stem + ext), ec);
   }
   remove_stale_partials(dir);
+  // The figure script starts now, so that matplotlib loads while the runs compute; it reads their logs once told
+  // (go). The folder exists first: a script may write into it before that (an error here is the runs' to report).
+  std::optional<StartedFigureScript> script;
+  if (figures != Figures::kNone) {
+    fs::create_directories(dir, ec);
+    script.emplace("plot_figures.py", figure_args({dir}, figures), stop);
+  }
   CompareResult out;
   for (const std::string& name : chosen) {
     if (stop.load()) break;
@@ -90,7 +117,7 @@ CompareResult compare_to_dir(const Scenario& scenario, const std::string& dir, c
     select_controller(s, name);
     out.runs.push_back(run_to_dir(s, (fs::path(dir) / name).string(), stop, overrides));
   }
-  if (figures != Figures::kNone && !stop.load()) out.figures = draw_figures({dir}, figures, stop, log);
+  if (script && !stop.load()) out.figures = figures_written({dir}, script->go(log, "figures"), log);
   return out;
 }
 
@@ -164,13 +191,8 @@ std::string metrics_table_legend() {
 
 FigureResult draw_figures(const std::vector<std::string>& dirs, Figures formats, const std::atomic<bool>& stop,
                           std::ostream& log) {
-  std::vector<std::string> args = dirs;
-  if (formats == Figures::kPngPdf) args.emplace_back("--pdf");
-  const FigureResult r = run_figure_script("plot_figures.py", args, stop, log, "figures");
-  if (r == FigureResult::kDrawn) {
-    for (const std::string& dir : dirs) log << "figures: written to " << dir << "\n";
-  }
-  return r;
+  return figures_written(dirs, run_figure_script("plot_figures.py", figure_args(dirs, formats), stop, log, "figures"),
+                         log);
 }
 
 }  // namespace ehagp::cli

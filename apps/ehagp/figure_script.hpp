@@ -7,7 +7,10 @@
 #include <atomic>
 #include <ostream>
 #include <string>
+#include <thread>
 #include <vector>
+
+#include "child_process.hpp"
 
 namespace ehagp::cli {
 
@@ -26,5 +29,35 @@ inline constexpr int kFigureScriptNoMatplotlib = 3;
 FigureResult run_figure_script(const std::string& script, const std::vector<std::string>& args,
                                const std::atomic<bool>& stop, std::ostream& log, const std::string& tag,
                                int* exit_code = nullptr);
+
+// A figure script started before the files it draws exist: python3 imports matplotlib and draws a warm-up figure
+// while the caller computes them, then waits for a byte on a pipe (the script's --wait-fd, the read end, which only
+// it inherits). go() writes the byte and waits for the drawing: run_figure_script's result, messages and all.
+// Destroyed without go() (the runs failed or were stopped) it closes the pipe unwritten, and the script, reading
+// its end, exits drawing nothing and saying nothing; the destructor waits for that. The script runs under run_child
+// on a thread of its own, so a stop (Ctrl-C) is forwarded to it meanwhile as to any figure script. Without a pipe
+// or a thread (out of descriptors) go() runs the script then, as run_figure_script does.
+class StartedFigureScript {
+ public:
+  StartedFigureScript(const std::string& script, const std::vector<std::string>& args, const std::atomic<bool>& stop);
+  ~StartedFigureScript();
+  StartedFigureScript(const StartedFigureScript&) = delete;
+  StartedFigureScript& operator=(const StartedFigureScript&) = delete;
+  StartedFigureScript(StartedFigureScript&&) = delete;
+  StartedFigureScript& operator=(StartedFigureScript&&) = delete;
+
+  FigureResult go(std::ostream& log, const std::string& tag, int* exit_code = nullptr);
+
+ private:
+  void end();  // the pipe's write end closed, the script waited for, the read end closed
+
+  std::vector<std::string> argv_;  // python3, the script, its arguments; empty when it cannot run
+  std::string skipped_;            // then why (run_figure_script's message)
+  const std::atomic<bool>& stop_;
+  int go_fd_ = -1;    // the pipe's write end, ehagp's alone (close-on-exec)
+  int wait_fd_ = -1;  // its read end, inherited by the script
+  ChildResult child_;
+  std::thread waiter_;  // run_child of the script, started at construction
+};
 
 }  // namespace ehagp::cli

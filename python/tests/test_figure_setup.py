@@ -248,3 +248,54 @@ def test_figures_shared_among_processes_are_the_bytes_of_one_process(tmp_path, c
         drawn[how] = {p.relative_to(tmp_path / how): p.read_bytes() for o in out for p in sorted(o.glob("fig*"))}
     assert len(drawn["alone"]) == 2 * 4
     assert drawn["shared"] == drawn["alone"]
+
+
+def wait_fd_draw(folder, write=None, close_early=True):
+    """plot_figures.py folder --wait-fd R, the read end R of a pipe: write (bytes, or None) then the write end closed;
+    the CompletedProcess-like (returncode, stderr)."""
+    r, w = os.pipe()
+    p = subprocess.Popen([sys.executable, str(TOOLS / "plot_figures.py"), str(folder), "--wait-fd", str(r)],
+                         pass_fds=(r,), stderr=subprocess.PIPE, text=True)
+    os.close(r)
+    time.sleep(1.0)  # the script is importing or waiting by now: it must not have read the folder yet
+    early = sorted(p.name for p in folder.glob("fig*"))
+    if write:
+        os.write(w, write)
+    os.close(w)
+    _, err = p.communicate(timeout=300)
+    return p.returncode, err, early
+
+
+def test_a_script_told_to_wait_draws_the_same_bytes_once_told(tmp_path, cli):
+    """ehagp starts plot_figures.py --wait-fd before its runs and writes a byte once they are done: nothing is read or
+    drawn before it, and the figures are those of a plain start, byte for byte."""
+    r = cli("compare", "--scenario", "cobem2019-tuned", "--set", "simulation.duration_s=4", "--no-figures",
+            "--out", tmp_path / "plain")
+    assert r.returncode == 0, r.stderr
+    shutil.copytree(tmp_path / "plain", tmp_path / "waited")
+    plain = subprocess.run([sys.executable, str(TOOLS / "plot_figures.py"), str(tmp_path / "plain")],
+                           capture_output=True, text=True, timeout=300)
+    assert plain.returncode == 0, plain.stderr
+    code, err, early = wait_fd_draw(tmp_path / "waited", write=b"1")
+    assert code == 0, err
+    assert early == []
+    drawn = {p.name: p.read_bytes() for p in sorted((tmp_path / "waited").glob("fig*"))}
+    assert len(drawn) == 4
+    assert drawn == {p.name: p.read_bytes() for p in sorted((tmp_path / "plain").glob("fig*"))}
+
+
+def test_a_script_whose_wait_ends_without_the_byte_draws_nothing_and_says_nothing(tmp_path):
+    """The runs failed or were stopped: ehagp closes the pipe unwritten. The folder holds no logs at all here, which a
+    plain start reports with exit status 2: the waiting script never looks."""
+    (tmp_path / "empty").mkdir()
+    code, err, _ = wait_fd_draw(tmp_path / "empty", write=None)
+    assert code == 0, err
+    assert err == ""
+    assert not list((tmp_path / "empty").iterdir())
+
+
+def test_a_wait_fd_that_is_not_open_is_an_error_naming_it(tmp_path):
+    r = subprocess.run([sys.executable, str(TOOLS / "plot_figures.py"), str(tmp_path), "--wait-fd", "97"],
+                       capture_output=True, text=True, timeout=300)
+    assert r.returncode == 2
+    assert "--wait-fd 97: Bad file descriptor" in r.stderr and "Traceback" not in r.stderr

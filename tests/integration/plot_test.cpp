@@ -145,5 +145,51 @@ TEST_F(PlotCommand, ReproduceShowsADivergedRunAsDashesAndWarnsOfClampsOnTheTermi
   EXPECT_NE(r.err.rfind("reproduce: wrote r/report.md"), std::string::npos) << r.err;
 }
 
+
+// Issue 25, round four: compare starts plot_figures.py before its runs, so that matplotlib loads while they compute,
+// and writes a byte on the pipe of the script's --wait-fd once every run's files are written. (A stand-in script:
+// it records what it saw.)
+TEST_F(PlotCommand, CompareTellsItsEarlyFigureScriptOnceEveryRunIsWritten) {
+  const fs::path tools = root_ / "tools";
+  fs::create_directory(tools);
+  write_text(tools / "plot_figures.py",
+             "import os, sys\n"
+             "a = sys.argv[1:]\n"
+             "got = os.read(int(a[a.index('--wait-fd') + 1]), 1)\n"
+             "done = all(os.path.exists(os.path.join(a[0], k, 'metrics.json')) for k in ('smc', 'smc-gp'))\n"
+             "open(os.path.join(a[0], 'script.txt'), 'w').write(f'{got!r} {done}')\n");
+  const CliResult r = run_cli({{"compare", "--set", "simulation.duration_s=2", "--controllers", "smc,smc-gp", "--out",
+                                "c"},
+                               work_, {{"EHAGP_TOOLS_DIR", tools.string()}}, RLIM_INFINITY, 0});
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(slurp(work_ / "c" / "script.txt"), "b'1' True");
+  EXPECT_NE(r.err.find("figures: written to c"), std::string::npos) << r.err;
+}
+
+// A run that fails after the script started: compare reports the run's error as without figures, and the script
+// reads the pipe's end (nothing to draw) and has ended by the time ehagp exits; ehagp says nothing of figures.
+TEST_F(PlotCommand, AFailedRunEndsTheEarlyFigureScriptWithoutAWordOfFigures) {
+  const fs::path tools = root_ / "tools";
+  fs::create_directory(tools);
+  write_text(tools / "plot_figures.py",
+             "import os, sys, time\n"
+             "a = sys.argv[1:]\n"
+             "got = os.read(int(a[a.index('--wait-fd') + 1]), 1)\n"
+             "time.sleep(0.5)\n"
+             "open('script.txt', 'w').write(repr(got))\n");
+  fs::create_directory(work_ / "c");
+  write_text(work_ / "c" / "smc-gp", "a file where the run's folder goes");
+  const CliRun run{{"compare", "--set", "simulation.duration_s=2", "--controllers", "smc,smc-gp", "--out", "c"}, work_,
+                   {{"EHAGP_TOOLS_DIR", tools.string()}}, RLIM_INFINITY, 0};
+  const CliResult r = run_cli(run);
+  const CliResult plain = cli({"compare", "--set", "simulation.duration_s=2", "--controllers", "smc,smc-gp", "--out",
+                               "c", "--no-figures"});
+  EXPECT_NE(r.code, 0);
+  EXPECT_EQ(r.code, plain.code);
+  EXPECT_EQ(r.err, plain.err);  // the run's error alone, the same words
+  EXPECT_EQ(r.err.find("figures"), std::string::npos) << r.err;
+  EXPECT_EQ(slurp(work_ / "script.txt"), "b''");  // written before ehagp exited: it waited for the script
+}
+
 }  // namespace
 }  // namespace ehagp::test
