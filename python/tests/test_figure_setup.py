@@ -299,3 +299,35 @@ def test_a_wait_fd_that_is_not_open_is_an_error_naming_it(tmp_path):
                        capture_output=True, text=True, timeout=300)
     assert r.returncode == 2
     assert "--wait-fd 97: Bad file descriptor" in r.stderr and "Traceback" not in r.stderr
+
+
+UNSKIPPED = f"""
+import runpy, sys
+import matplotlib.figure, matplotlib.backends.backend_agg, matplotlib.lines  # every Artist class made as matplotlib makes it
+sys.path.insert(0, {str(TOOLS)!r})
+assert "Properties" in matplotlib.lines.Line2D.set.__doc__
+sys.argv = [{str(TOOLS / "plot_figures.py")!r}, *sys.argv[1:]]
+runpy.run_path(sys.argv[0], run_name="__main__")
+"""
+
+
+def test_figures_are_the_same_bytes_with_the_property_docs_matplotlib_would_make(tmp_path, cli):
+    """figure_setup skips the docstrings and set() signatures matplotlib makes for its Artist classes on import; a
+    process that imported matplotlib before it has them all, and draws the same bytes."""
+    r = cli("compare", "--scenario", "cobem2019", "--set", "simulation.duration_s=5", "--no-figures",
+            "--out", tmp_path / "skipped")  # the literal scenario: a diverged run's inset and title too
+    assert r.returncode == 3, r.stderr  # ehagp's status for a diverged run (SMC+GP, at 3.66 s), its outputs written
+    shutil.copytree(tmp_path / "skipped", tmp_path / "made")
+    probe = subprocess.run([sys.executable, "-c", f"import sys; sys.path.insert(0, {str(TOOLS)!r}); import figure_setup, "
+                            "matplotlib.lines; print(repr(matplotlib.lines.Line2D.set.__doc__))"],
+                           capture_output=True, text=True, timeout=120)
+    assert probe.returncode == 0 and "Properties" not in probe.stdout, probe.stdout + probe.stderr
+    skipped = subprocess.run([sys.executable, str(TOOLS / "plot_figures.py"), str(tmp_path / "skipped")],
+                             capture_output=True, text=True, timeout=300)
+    made = subprocess.run([sys.executable, "-c", UNSKIPPED, str(tmp_path / "made")],
+                          capture_output=True, text=True, timeout=300)
+    assert skipped.returncode == 0, skipped.stderr
+    assert made.returncode == 0, made.stderr
+    figures = {p.name: p.read_bytes() for p in sorted((tmp_path / "skipped").glob("fig*"))}
+    assert len(figures) == 4
+    assert figures == {p.name: p.read_bytes() for p in sorted((tmp_path / "made").glob("fig*"))}
