@@ -41,6 +41,7 @@ def _without_property_docs(artist):
         artist.Artist._update_set_signature_and_docstring = classmethod(set_unsigned)
 
 
+gc.disable()  # the import makes some 100 000 objects and no garbage: the collector's passes over them cost ~15 % of it
 try:
     import matplotlib
     import matplotlib.artist
@@ -53,6 +54,7 @@ except ImportError:
     sys.exit(NO_MATPLOTLIB)
 except KeyboardInterrupt:  # while loading, before any figure (ehagp starts a script before its runs): nothing to say
     os._exit(INTERRUPTED)
+gc.enable()
 import numpy as np  # noqa: E402
 from png_file import png_bytes  # noqa: E402
 
