@@ -188,7 +188,8 @@ def fig3b_disturbance(run, out, zoom_t0, suffix):
 def jobs(folder, out, zoom, suffixes, say):
     """The figures of one compare folder into out, one (weight, work) job per figure and suffix (.png, .pdf), its
     logs read here; None when it holds no run. say(message) reports what is missing. The weights are the figures'
-    relative drawing times (measured: the stacked error panels and fig3b's three panels cost the most)."""
+    PNG drawing times in units of fig2b's (CPU, the fastest of three rounds on the reproduce and compare folders,
+    round four): fig3a 0.8 and 0.6 per panel or inset (a diverged run's), fig3b 3.2."""
     runs = load(folder)
     if not runs:
         say(f"no {{{','.join(controller_kinds())}}}/log.csv in {folder}")
@@ -200,11 +201,12 @@ def jobs(folder, out, zoom, suffixes, say):
         say(f"no run with a GP (sigma_d > 0) in {folder}; fig3b_disturbance not drawn")
     found = []
     for suffix in suffixes:
-        found += [(1.8, functools.partial(fig2a_tracking, runs, out, suffix)),
+        found += [(1.2, functools.partial(fig2a_tracking, runs, out, suffix)),
                   (1.0, functools.partial(fig2b_control, runs, out, suffix)),
-                  (0.7 * len(runs), functools.partial(fig3a_error, runs, out, suffix))]
+                  (0.8 + 0.6 * (len(runs) + sum(map(diverged, runs))),
+                   functools.partial(fig3a_error, runs, out, suffix))]
         if gp:
-            found.append((3.4, functools.partial(fig3b_disturbance, gp[0], out, zoom, suffix)))
+            found.append((3.2, functools.partial(fig3b_disturbance, gp[0], out, zoom, suffix)))
     return found
 
 
