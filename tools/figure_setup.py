@@ -41,7 +41,9 @@ def _without_property_docs(artist):
         artist.Artist._update_set_signature_and_docstring = classmethod(set_unsigned)
 
 
-gc.disable()  # the import makes some 100 000 objects and no garbage: the collector's passes over them cost ~15 % of it
+# The import makes some 100 000 objects that live as long as the process, and hardly any garbage: the collector's
+# passes over them cost ~15 % of it. So none runs during it, and the objects are then frozen (never examined again).
+gc.disable()
 try:
     import matplotlib
     import matplotlib.artist
@@ -54,6 +56,7 @@ except ImportError:
     sys.exit(NO_MATPLOTLIB)
 except KeyboardInterrupt:  # while loading, before any figure (ehagp starts a script before its runs): nothing to say
     os._exit(INTERRUPTED)
+gc.freeze()
 gc.enable()
 import numpy as np  # noqa: E402
 from png_file import png_bytes  # noqa: E402
