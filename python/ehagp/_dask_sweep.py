@@ -8,9 +8,14 @@ The first batches, sent before any time is known, are sized from the plan:
 two threads: 31 each; 64 runs: one), so that a large plan does not start
 with a round trip per run; from the measured time per run the next ones hold
 about TASK_SECONDS of work (a run of 10 ms goes in batches of ~100, a run of a
-minute alone), never so many that a worker would idle at the end (at most a
-quarter of a worker's share of what is left). A worker runs a whole
-batch in one call into C++ (SweepPlan.run_batch: one thread handoff per batch).
+minute alone), but at most half a worker thread's share of what is left
+(guided self-scheduling: the batches shrink as the plan ends, so that no worker
+idles while another finishes a long one) and at least TAIL_SECONDS of work (the
+last batches end at most that far apart, and the tail is not a round trip per
+run or two). 2 000 runs of 1 ms on two threads went in 52 tasks (a quarter of
+the share, no least size: the last 15 of 1 to 5 runs) and now go in about 20,
+with a third less of the driver's CPU (docs/benchmarks.md, round four).
+A worker runs a whole batch in one call into C++ (SweepPlan.run_batch: one thread handoff per batch).
 At most three batches per worker thread are in flight (one running, two queued,
 so a slow round trip to the driver leaves no worker idle), so a long plan does
 not sit in the scheduler; each result comes back with its completion
@@ -30,6 +35,8 @@ import time
 from . import _ehagp
 
 TASK_SECONDS = 1.0  # the work of one task once the time per run is known: a round trip of 5-50 ms (a loaded machine) is 1-5 %
+TAIL_SECONDS = 0.05  # the least work of a task once the time per run is known: a round trip costs 5-50 ms
+SHARE_PARTS = 2  # a task once the time per run is known: at most 1/SHARE_PARTS of a thread's share of what is left
 FIRST_SHARE = 32  # a first batch (no time per run known yet) is 1/32 of a thread's share of the plan
 IN_FLIGHT_PER_THREAD = 3  # batches submitted ahead per worker thread: one running, two queued (a slow round trip hidden)
 
@@ -71,7 +78,8 @@ class _Batcher:
             size = max(1, len(self.pending) // (FIRST_SHARE * self.threads))
         else:
             per_run = max(self.seconds / self.runs_timed, 1e-6)
-            size = max(1, min(math.floor(TASK_SECONDS / per_run), math.ceil(left / (4 * self.threads))))
+            share = math.ceil(left / (SHARE_PARTS * self.threads))
+            size = max(1, math.floor(TAIL_SECONDS / per_run), min(math.floor(TASK_SECONDS / per_run), share))
         batch = self.pending[self.next:self.next + size]
         self.next += len(batch)
         return batch
