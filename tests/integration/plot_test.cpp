@@ -147,20 +147,26 @@ TEST_F(PlotCommand, ReproduceShowsADivergedRunAsDashesAndWarnsOfClampsOnTheTermi
 
 
 // Issue 25, round four: compare starts plot_figures.py before its runs, so that matplotlib loads while they compute,
-// and writes a byte on the pipe of the script's --wait-fd once every run's files are written. (A stand-in script:
-// it records what it saw.)
-TEST_F(PlotCommand, CompareTellsItsEarlyFigureScriptOnceEveryRunIsWritten) {
-  const fs::path tools = root_ / "tools";
-  fs::create_directory(tools);
-  write_text(tools / "plot_figures.py",
-             "import os, sys\n"
-             "a = sys.argv[1:]\n"
-             "got = os.read(int(a[a.index('--wait-fd') + 1]), 1)\n"
-             "done = all(os.path.exists(os.path.join(a[0], k, 'metrics.json')) for k in ('smc', 'smc-gp'))\n"
-             "open(os.path.join(a[0], 'script.txt'), 'w').write(f'{got!r} {done}')\n");
-  const CliResult r = run_cli({{"compare", "--set", "simulation.duration_s=2", "--controllers", "smc,smc-gp", "--out",
-                                "c"},
-                               work_, {{"EHAGP_TOOLS_DIR", tools.string()}}, RLIM_INFINITY, 0});
+// and writes a byte on the pipe of the script's --wait-fd once every run's files are written. The stand-in script
+// waits for that byte (or the pipe's end) and then runs `then` with it in `got`, its arguments in `a`.
+class EarlyFigureScript : public CliFolderTest {
+ protected:
+  CliResult compare_with_script(const std::string& then) {
+    const fs::path tools = root_ / "tools";
+    fs::create_directory(tools);
+    write_text(tools / "plot_figures.py",
+               "import os, sys, time\n"
+               "a = sys.argv[1:]\n"
+               "got = os.read(int(a[a.index('--wait-fd') + 1]), 1)\n" + then);
+    return run_cli({{"compare", "--set", "simulation.duration_s=2", "--controllers", "smc,smc-gp", "--out", "c"}, work_,
+                    {{"EHAGP_TOOLS_DIR", tools.string()}}, RLIM_INFINITY, 0});
+  }
+};
+
+TEST_F(EarlyFigureScript, IsToldOnceEveryRunIsWritten) {
+  const CliResult r = compare_with_script(
+      "done = all(os.path.exists(os.path.join(a[0], k, 'metrics.json')) for k in ('smc', 'smc-gp'))\n"
+      "open(os.path.join(a[0], 'script.txt'), 'w').write(f'{got!r} {done}')\n");
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_EQ(slurp(work_ / "c" / "script.txt"), "b'1' True");
   EXPECT_NE(r.err.find("figures: written to c"), std::string::npos) << r.err;
@@ -168,20 +174,10 @@ TEST_F(PlotCommand, CompareTellsItsEarlyFigureScriptOnceEveryRunIsWritten) {
 
 // A run that fails after the script started: compare reports the run's error as without figures, and the script
 // reads the pipe's end (nothing to draw) and has ended by the time ehagp exits; ehagp says nothing of figures.
-TEST_F(PlotCommand, AFailedRunEndsTheEarlyFigureScriptWithoutAWordOfFigures) {
-  const fs::path tools = root_ / "tools";
-  fs::create_directory(tools);
-  write_text(tools / "plot_figures.py",
-             "import os, sys, time\n"
-             "a = sys.argv[1:]\n"
-             "got = os.read(int(a[a.index('--wait-fd') + 1]), 1)\n"
-             "time.sleep(0.5)\n"
-             "open('script.txt', 'w').write(repr(got))\n");
+TEST_F(EarlyFigureScript, AFailedRunEndsItWithoutAWordOfFigures) {
   fs::create_directory(work_ / "c");
   write_text(work_ / "c" / "smc-gp", "a file where the run's folder goes");
-  const CliRun run{{"compare", "--set", "simulation.duration_s=2", "--controllers", "smc,smc-gp", "--out", "c"}, work_,
-                   {{"EHAGP_TOOLS_DIR", tools.string()}}, RLIM_INFINITY, 0};
-  const CliResult r = run_cli(run);
+  const CliResult r = compare_with_script("time.sleep(0.5)\nopen('script.txt', 'w').write(repr(got))\n");
   const CliResult plain = cli({"compare", "--set", "simulation.duration_s=2", "--controllers", "smc,smc-gp", "--out",
                                "c", "--no-figures"});
   EXPECT_NE(r.code, 0);
