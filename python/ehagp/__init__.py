@@ -276,7 +276,8 @@ def envelope(scenario: Scenario | str = "cobem2019-1khz-noisy", controllers=None
     Returns one dict per point and controller with envelope.csv's columns: point, kind, frequency_hz,
     fraction, amplitude_m, amplitude_max_m, duration_s, controller, status, rms_error_second_half_m,
     relative_error (that over A), rms_error_m, max_abs_u_V, tv_u_V_per_s, saturated_share,
-    reference_envelope_ratio (SI units). The runs' flags are in status, not issued as RunWarnings."""
+    reference_envelope_ratio, kappa_coverage, steady_mean_kappa (SI units; the last two None for a law
+    without a switching gain). The runs' flags are in status, not issued as RunWarnings."""
     base = _as_scenario(scenario)
     if overrides:
         base = base.update(overrides)
@@ -297,7 +298,7 @@ def envelope(scenario: Scenario | str = "cobem2019-1khz-noisy", controllers=None
             row = dict(point)
             row["controller"] = kind
             for name in ("status", "rms_error_second_half_m", "rms_error_m", "max_abs_u_V", "tv_u_V_per_s",
-                         "saturated_share", "reference_envelope_ratio"):
+                         "saturated_share", "reference_envelope_ratio", "kappa_coverage", "steady_mean_kappa"):
                 row[name] = m[name]
             steady = m["rms_error_second_half_m"]
             row["relative_error"] = steady / point["amplitude_m"] if steady is not None else None
