@@ -112,6 +112,9 @@ void visit_scenario_fields(Scenario& s, Visitor&& v) {
     "w_0: the dead-zone inverse blends linearly for |w| < w_0, m/s^3, >= 0 (0 = exact; model-inverse)");
   v("controller", "feedforward_lead_ticks", smc.feedforward_lead_ticks,
     "the model-inverse feed-forward's reference this many ticks ahead, >= 0 (0.5: the middle of the zero-order hold)");
+  v("controller", "differentiate", smc.differentiate,
+    "position: the differentiator estimates x, x', x'' from y (the paper) | tracking-error: e, e', e'' from y - x_d, "
+    "x_hat = x_d + e_hat (its lag acts on the error alone)");
   v("controller", "gain_rule", smc.gain_rule,
     "paper: kappa = eta + 2|d_hat| + 2 sigma | conformal: kappa = eta + beta sigma, beta calibrated online");
   v("controller", "coverage", smc.coverage, "target share of |d - d_hat| <= beta sigma, in [0.5, 0.9999] (conformal)");
@@ -121,6 +124,8 @@ void visit_scenario_fields(Scenario& s, Visitor&& v) {
     "makes the model-inverse feed-forward the true plant's inverse (model-inverse only; simulator truth)");
   v("controller", "label_gain", smc.label_gain,
     "gamma of the feedback-error label d_hat[k-1] + gamma feedback[k-1], the learning gain, > 0 (1: the whole feedback)");
+  v("controller", "oracle_learns", c.oracle_learns,
+    "smc-oracle: false: d_hat = the true residual | true: plus the window GP learning what the truth leaves in the label");
   v("controller", "nominal_model", c.nominal_model,
     "true: f_hat = -a^T x_hat and b_hat from [nominal] (replace f_hat, b_hat); the GP learns the residual");
   visit_plant_fields("nominal", c.nominal, v);
