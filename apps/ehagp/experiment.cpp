@@ -4,7 +4,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
-#include <optional>
+#include <memory>
 #include <sstream>
 #include <string_view>
 
@@ -103,13 +103,7 @@ CompareResult compare_to_dir(const Scenario& scenario, const std::string& dir, c
     for (const char* ext : {".png", ".pdf"}) fs::remove(fs::path(dir) / (stem + ext), ec);
   }
   remove_stale_partials(dir);
-  // The figure script starts now, so that matplotlib loads while the runs compute; it reads their logs once told
-  // (go). The folder exists first: a script may write into it before that (an error here is the runs' to report).
-  std::optional<StartedFigureScript> script;
-  if (figures != Figures::kNone) {
-    fs::create_directories(dir, ec);
-    script.emplace("plot_figures.py", figure_args({dir}, figures), stop);
-  }
+  const std::unique_ptr<StartedFigureScript> script = start_figures({dir}, figures, stop);
   CompareResult out;
   for (const std::string& name : chosen) {
     if (stop.load()) break;
@@ -117,8 +111,21 @@ CompareResult compare_to_dir(const Scenario& scenario, const std::string& dir, c
     select_controller(s, name);
     out.runs.push_back(run_to_dir(s, (fs::path(dir) / name).string(), stop, overrides));
   }
-  if (script && !stop.load()) out.figures = figures_written({dir}, script->go(log, "figures"), log);
+  if (script && !stop.load()) out.figures = draw_started_figures(*script, {dir}, log);
   return out;
+}
+
+std::unique_ptr<StartedFigureScript> start_figures(const std::vector<std::string>& dirs, Figures formats,
+                                                   const std::atomic<bool>& stop) {
+  if (formats == Figures::kNone) return nullptr;
+  std::error_code ec;  // a folder that cannot be made is the runs' error to report
+  for (const std::string& dir : dirs) fs::create_directories(dir, ec);
+  return std::make_unique<StartedFigureScript>("plot_figures.py", figure_args(dirs, formats), stop);
+}
+
+FigureResult draw_started_figures(StartedFigureScript& script, const std::vector<std::string>& dirs,
+                                  std::ostream& log) {
+  return figures_written(dirs, script.go(log, "figures"), log);
 }
 
 const std::vector<std::string>& figure_stems() {

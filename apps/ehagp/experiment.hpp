@@ -3,6 +3,7 @@
 // controllers side by side, the table, and the figures.
 
 #include <atomic>
+#include <memory>
 #include <ostream>
 #include <string>
 #include <vector>
@@ -58,6 +59,15 @@ std::string metrics_table_legend();
 // log how to get matplotlib when it is missing (kSkipped).
 FigureResult draw_figures(const std::vector<std::string>& dirs, Figures formats, const std::atomic<bool>& stop,
                           std::ostream& log);
+
+// The same script started before the runs of the compare folders dirs (StartedFigureScript: matplotlib loads while
+// they compute; the folders are created first, as a script may write into them); nullptr for Figures::kNone.
+// draw_started_figures tells it the runs are done and waits for the figures: draw_figures' result and messages.
+// Destroyed untold (a run failed or was stopped), it ends the script, which draws nothing.
+std::unique_ptr<StartedFigureScript> start_figures(const std::vector<std::string>& dirs, Figures formats,
+                                                   const std::atomic<bool>& stop);
+FigureResult draw_started_figures(StartedFigureScript& script, const std::vector<std::string>& dirs,
+                                  std::ostream& log);
 
 // The figures tools/plot_figures.py draws (each as .png, and .pdf when asked).
 const std::vector<std::string>& figure_stems();
