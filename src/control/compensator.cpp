@@ -34,14 +34,12 @@ void OracleCompensator::reset() noexcept {
 BasisCompensator::BasisCompensator(const BasisRegression& regression, std::unique_ptr<GpCompensator> residual)
     : regression_(regression), residual_(std::move(residual)) {}
 
-void BasisCompensator::set_basis(std::span<const double> h, double label_correction) noexcept {
+void BasisCompensator::set_basis(std::span<const double> h) noexcept {
   for (std::size_t i = 0; i < regression_.dim(); ++i) h_[i] = i < h.size() ? h[i] : 0.0;
-  label_correction_ = label_correction;
 }
 
-bool BasisCompensator::learn(std::span<const double> features, double observed) noexcept {
+bool BasisCompensator::learn(std::span<const double> features, double label) noexcept {
   const std::span<const double> h(h_.data(), regression_.dim());
-  const double label = observed + label_correction_;
   const bool skipped = !regression_.update(h, label);
   if (residual_ == nullptr) return skipped;
   return residual_->learn(features, label - regression_.mean(h)) || skipped;  // f learns what h^T beta misses

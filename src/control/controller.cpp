@@ -312,8 +312,8 @@ ControlOutput SmcController::step(const TickInput& in) noexcept {
   const double e_dot = out.x_hat[1] - out.ref.velocity;
   const double e_ddot = out.x_hat[2] - out.ref.acceleration;
   diag.s = e_ddot + 2.0 * p.lambda * e_dot + p.lambda * p.lambda * e;  // eq. (10)
-  // a_hat^T e: the nominal model's own response to the tracking error, which the reference-residual label and
-  // the basis's model-residual label add to what the loop fed back (docs/envelope.md).
+  // a_hat^T e: the nominal model's own response to the tracking error, which the reference-residual label adds
+  // to what the loop fed back (docs/envelope.md).
   const double model_response = nominal_a_.a0 * e + nominal_a_.a1 * e_dot + nominal_a_.a2 * e_ddot;
   const ReferenceSample ff_ref = feedforward_ ? ahead(out.ref, p.feedforward_lead_ticks * clock_.period_s()) : out.ref;
   const double fh = f_hat(out.x_hat, ff_ref);
@@ -344,10 +344,7 @@ ControlOutput SmcController::step(const TickInput& in) noexcept {
                               : oracle_jerk - model_f_hat(fh, u_prev_, gains) - b_hat_ * u_prev_;
   if (kind == CompensatorKind::kOracle && !std::isfinite(oracle_d)) out.flags |= kFlagNoOracle;
   if (valve_basis_) {  // gp.basis = valve: h of this tick (valve_basis.hpp), r_hat = x_d''' - f_hat(x_d)
-    const std::array<double, kValveBasisSize> h = (*valve_basis_)(ff_ref, out.ref.jerk - fh, gains);
-    // gp.basis_label = model-residual: this tick's label gets a_hat^T e, so that it is the model's residual
-    // at the state.
-    compensator_->set_basis(h, params_.gp.basis_label == BasisLabel::kModelResidual ? model_response : 0.0);
+    compensator_->set_basis((*valve_basis_)(ff_ref, out.ref.jerk - fh, gains));
   }
   const DisturbanceEstimate est = compensator_->estimate(features, oracle_d);
   diag.d_hat = std::isfinite(est.mean) ? est.mean : 0.0;

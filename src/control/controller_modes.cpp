@@ -36,11 +36,6 @@ constexpr std::array<Named<GpBasis>, 2> kBasisNames{{
     {"valve", GpBasis::kValve},
 }};
 
-constexpr std::array<Named<BasisLabel>, 2> kBasisLabelNames{{
-    {"feedback-error", BasisLabel::kFeedbackError},
-    {"model-residual", BasisLabel::kModelResidual},
-}};
-
 constexpr std::array<Named<FeedforwardKind>, 2> kFeedforwardNames{{
     {"none", FeedforwardKind::kNone},
     {"model-inverse", FeedforwardKind::kModelInverse},
@@ -75,7 +70,6 @@ std::span<const Named<LabelSource>> mode_names(LabelSource) noexcept { return kL
 std::span<const Named<BoundaryLayer>> mode_names(BoundaryLayer) noexcept { return kBoundaryLayerNames; }
 std::span<const Named<GpPriorMean>> mode_names(GpPriorMean) noexcept { return kPriorMeanNames; }
 std::span<const Named<GpBasis>> mode_names(GpBasis) noexcept { return kBasisNames; }
-std::span<const Named<BasisLabel>> mode_names(BasisLabel) noexcept { return kBasisLabelNames; }
 std::span<const Named<FeedforwardKind>> mode_names(FeedforwardKind) noexcept { return kFeedforwardNames; }
 std::span<const Named<DifferentiatedSignal>> mode_names(DifferentiatedSignal) noexcept {
   return kDifferentiatedSignalNames;

@@ -216,7 +216,7 @@ Scenario basis_design(double prior_std, double drift) {
   s.controller.smc.sliding_bandwidth_rad_s = 30.0;
   s.controller.gp.basis = GpBasis::kValve;
   s.controller.gp.basis_residual_gp = false;
-  s.controller.gp.basis_label = BasisLabel::kModelResidual;
+  s.controller.label = LabelSource::kReferenceResidual;  // the model's residual at the state
   s.controller.gp.basis_noise_std = 300.0;
   s.controller.gp.basis_drift = drift;
   s.controller.gp.basis_prior_std = prior_std;

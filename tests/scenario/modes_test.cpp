@@ -47,9 +47,9 @@ TEST(ModeTables, EveryModeFieldRoundTripsAndIsDocumented) {
   });
   // label, boundary_layer, integrator, trajectory.kind, gp.policy, gp.features, gp.prior_mean,
   // kind + discretization of both differentiators, p_ff / pid_ff.feedforward, controller.feedforward,
-  // controller.differentiate, controller.gain_rule, controller.residual, gp.basis and gp.basis_label
-  // (controller.kind is a string checked against the controller-kind table, not an enum).
-  EXPECT_EQ(mode_fields, 19);
+  // controller.differentiate, controller.gain_rule, controller.residual and gp.basis (controller.kind is a
+  // string checked against the controller-kind table, not an enum).
+  EXPECT_EQ(mode_fields, 18);
 }
 
 TEST(ModeTables, UnknownNameNamesFieldValueAndAllowed) {

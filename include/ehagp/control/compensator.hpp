@@ -27,9 +27,8 @@ class Compensator {
   virtual bool learn(std::span<const double> features, double label) noexcept = 0;
   // Estimate at this tick's features; oracle_d is the simulator's true d (NaN on a rig).
   virtual DisturbanceEstimate estimate(std::span<const double> features, double oracle_d) noexcept = 0;
-  // This tick's basis functions h and what to add to this tick's label when it arrives, set before
-  // estimate() (a compensator without a basis ignores them).
-  virtual void set_basis(std::span<const double> /*h*/, double /*label_correction*/) noexcept {}
+  // This tick's basis functions h, set before estimate() (a compensator without a basis ignores them).
+  virtual void set_basis(std::span<const double> /*h*/) noexcept {}
   // Forgets what was learned.
   virtual void reset() noexcept {}
 };
@@ -75,14 +74,13 @@ class OracleCompensator final : public Compensator {
 // of basis_regression.hpp, plus (when given) a window GP f that learns label - h^T beta_bar, what the
 // basis misses; sigma^2 = h^T P h + the GP's latent variance (eq. 2.41's two parts, the GP's
 // correlation with beta neglected). A label is paired with the h set before the previous estimate(),
-// the tick whose label it is (gp.label_lead_ticks = 0, gp.subsample = 1), and gets that tick's correction
-// added (gp.basis_label = model-residual: a_hat^T e, docs/envelope.md).
+// the tick whose label it is (gp.label_lead_ticks = 0, gp.subsample = 1).
 class BasisCompensator final : public Compensator {
  public:
   BasisCompensator(const BasisRegression& regression, std::unique_ptr<GpCompensator> residual);
   bool learn(std::span<const double> features, double label) noexcept override;
   DisturbanceEstimate estimate(std::span<const double> features, double oracle_d) noexcept override;
-  void set_basis(std::span<const double> h, double label_correction) noexcept override;
+  void set_basis(std::span<const double> h) noexcept override;
   void reset() noexcept override;
   GpCompensator* residual() noexcept { return residual_.get(); }
   const BasisRegression& regression() const noexcept { return regression_; }
@@ -91,7 +89,6 @@ class BasisCompensator final : public Compensator {
   BasisRegression regression_;
   std::unique_ptr<GpCompensator> residual_;  // may be null: the basis alone
   std::array<double, kMaxBasis> h_{};
-  double label_correction_ = 0.0;
 };
 
 }  // namespace ehagp

@@ -60,15 +60,6 @@ enum class GpBasis {
 };
 std::span<const Named<GpBasis>> mode_names(GpBasis) noexcept;
 
-// gp.basis_label: what the basis regression learns from (controller.label = feedback-error).
-enum class BasisLabel {
-  kFeedbackError,  // "feedback-error": d_hat[k-1] + the feedback at k-1, as the GP
-  // "model-residual": that + a_hat^T e[k-1], the nominal model's response to the error: the residual of
-  // the model at the state with x''' taken as x_d''' (its e''' left out; docs/envelope.md)
-  kModelResidual,
-};
-std::span<const Named<BasisLabel>> mode_names(BasisLabel) noexcept;
-
 // controller.feedforward: where eq. (12)'s model terms are evaluated (docs/envelope.md).
 enum class FeedforwardKind {
   kNone,          // "none": f_hat and b_hat as given (or nominal_model's f_hat on the estimates): the paper

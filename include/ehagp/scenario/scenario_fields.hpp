@@ -162,8 +162,6 @@ void visit_scenario_fields(Scenario& s, Visitor&& v) {
     "sigma_n of the basis regression, m/s^3, > 0: its gain per pair is h'Ph / (h'Ph + sigma_n^2)");
   v("gp", "basis_drift", gp.basis_drift, "random walk of each basis coefficient, std per sqrt(s), >= 0 (0: no forgetting)");
   v("gp", "basis_residual_gp", gp.basis_residual_gp, "true: the window GP learns what the basis misses (GPML 2.7) | false: the basis alone");
-  v("gp", "basis_label", gp.basis_label,
-    "feedback-error: the GP's label | model-residual: + a_hat^T e, the model's residual at the state (basis only)");
 }
 
 }  // namespace ehagp
