@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """The paper's Figures 2 and 3 from output folders of `ehagp compare`, drawn by one process per processor.
 
-Usage: /usr/bin/python3 tools/plot_figures.py DIR... [--out OUTDIR] [--zoom T0] [--pdf]
+Usage: /usr/bin/python3 tools/plot_figures.py DIR... [--out OUTDIR] [--zoom T0] [--pdf] [--wait-fd FD]
 
 Each DIR holds <controller>/log.csv and <controller>/metrics.json for any of the controller kinds (ehagp schema --json). Writes into
 OUTDIR (default DIR; --out only with one DIR), each as .png (and .pdf with --pdf), the figures shared among this
@@ -23,6 +23,7 @@ import sys
 
 import figure_setup  # noqa: I100  (first: exits 3 without matplotlib)
 from figure_setup import figure, save, set_ylim
+import matplotlib
 import numpy as np
 from run_logs import RunError, controller_kinds, diverged, kind_style, load_run, readable
 
@@ -31,6 +32,9 @@ REFERENCE = dict(color="k", lw=0.9, ls=(0, (4, 2)), zorder=5)  # dashed, on top 
 WIDTH = 3.5  # in, one paper column
 ZOOM_S = 2.0  # length of the window of fig3b's second panel
 VISIBLE = 0.01  # a band narrower than this share of its panel's height cannot be seen
+# Titles at the top of their axes, not placed by a search over the tick labels above them at each draw (about 7 % of the
+# drawing time): the only titles here are the insets', whose log y-axes have no offset text to dodge.
+matplotlib.rcParams["axes.titley"] = 1.0
 
 
 def load(folder):
@@ -184,7 +188,8 @@ def fig3b_disturbance(run, out, zoom_t0, suffix):
 def jobs(folder, out, zoom, suffixes, say):
     """The figures of one compare folder into out, one (weight, work) job per figure and suffix (.png, .pdf), its
     logs read here; None when it holds no run. say(message) reports what is missing. The weights are the figures'
-    relative drawing times (measured: the stacked error panels and fig3b's three panels cost the most)."""
+    PNG drawing times in units of fig2b's (CPU, the fastest of three rounds on the reproduce and compare folders,
+    round four): fig3a 0.8 and 0.6 per panel or inset (a diverged run's), fig3b 3.2."""
     runs = load(folder)
     if not runs:
         say(f"no {{{','.join(controller_kinds())}}}/log.csv in {folder}")
@@ -196,11 +201,12 @@ def jobs(folder, out, zoom, suffixes, say):
         say(f"no run with a GP (sigma_d > 0) in {folder}; fig3b_disturbance not drawn")
     found = []
     for suffix in suffixes:
-        found += [(1.8, functools.partial(fig2a_tracking, runs, out, suffix)),
+        found += [(1.2, functools.partial(fig2a_tracking, runs, out, suffix)),
                   (1.0, functools.partial(fig2b_control, runs, out, suffix)),
-                  (0.7 * len(runs), functools.partial(fig3a_error, runs, out, suffix))]
+                  (0.8 + 0.6 * (len(runs) + sum(map(diverged, runs))),
+                   functools.partial(fig3a_error, runs, out, suffix))]
         if gp:
-            found.append((3.4, functools.partial(fig3b_disturbance, gp[0], out, zoom, suffix)))
+            found.append((3.2, functools.partial(fig3b_disturbance, gp[0], out, zoom, suffix)))
     return found
 
 
@@ -211,9 +217,23 @@ def main():
     p.add_argument("--zoom", type=float, default=10.0, metavar="T0",
                    help=f"start of fig3b's {ZOOM_S:g} s window, s (default: 10)")
     p.add_argument("--pdf", action="store_true", help="also write each figure as .pdf")
+    p.add_argument("--wait-fd", type=int, metavar="FD",
+                   help="before reading the logs, wait for a byte on the inherited file descriptor FD (ehagp starts "
+                        "this script while its runs compute and writes it when they are done); FD's end without one: "
+                        "nothing drawn, exit status 0")
     a = p.parse_args()
     if a.out and len(a.dirs) > 1:
         p.error("--out takes one DIR: each DIR's figures go into it")
+    if a.wait_fd is not None:
+        try:
+            controller_kinds()  # `ehagp schema --json`, and the first drawing's loads, while the runs compute
+            figure_setup.warm()
+            if not figure_setup.wait_for_go(a.wait_fd):
+                return 0
+        except KeyboardInterrupt:  # the runs were stopped: nothing drawn, and ehagp says so
+            return figure_setup.INTERRUPTED
+        except OSError as e:
+            p.error(f"--wait-fd {a.wait_fd}: {e.strerror}: give a file descriptor this process inherited, open to read")
 
     def say(message):
         print(f"plot_figures: {message}", file=sys.stderr)

@@ -248,3 +248,86 @@ def test_figures_shared_among_processes_are_the_bytes_of_one_process(tmp_path, c
         drawn[how] = {p.relative_to(tmp_path / how): p.read_bytes() for o in out for p in sorted(o.glob("fig*"))}
     assert len(drawn["alone"]) == 2 * 4
     assert drawn["shared"] == drawn["alone"]
+
+
+def wait_fd_draw(folder, write=None, close_early=True):
+    """plot_figures.py folder --wait-fd R, the read end R of a pipe: write (bytes, or None) then the write end closed;
+    the CompletedProcess-like (returncode, stderr)."""
+    r, w = os.pipe()
+    p = subprocess.Popen([sys.executable, str(TOOLS / "plot_figures.py"), str(folder), "--wait-fd", str(r)],
+                         pass_fds=(r,), stderr=subprocess.PIPE, text=True)
+    os.close(r)
+    time.sleep(1.0)  # the script is importing or waiting by now: it must not have read the folder yet
+    early = sorted(p.name for p in folder.glob("fig*"))
+    if write:
+        os.write(w, write)
+    os.close(w)
+    _, err = p.communicate(timeout=300)
+    return p.returncode, err, early
+
+
+def test_a_script_told_to_wait_draws_the_same_bytes_once_told(tmp_path, cli):
+    """ehagp starts plot_figures.py --wait-fd before its runs and writes a byte once they are done: nothing is read or
+    drawn before it, and the figures are those of a plain start, byte for byte."""
+    r = cli("compare", "--scenario", "cobem2019-tuned", "--set", "simulation.duration_s=4", "--no-figures",
+            "--out", tmp_path / "plain")
+    assert r.returncode == 0, r.stderr
+    shutil.copytree(tmp_path / "plain", tmp_path / "waited")
+    plain = subprocess.run([sys.executable, str(TOOLS / "plot_figures.py"), str(tmp_path / "plain")],
+                           capture_output=True, text=True, timeout=300)
+    assert plain.returncode == 0, plain.stderr
+    code, err, early = wait_fd_draw(tmp_path / "waited", write=b"1")
+    assert code == 0, err
+    assert early == []
+    drawn = {p.name: p.read_bytes() for p in sorted((tmp_path / "waited").glob("fig*"))}
+    assert len(drawn) == 4
+    assert drawn == {p.name: p.read_bytes() for p in sorted((tmp_path / "plain").glob("fig*"))}
+
+
+def test_a_script_whose_wait_ends_without_the_byte_draws_nothing_and_says_nothing(tmp_path):
+    """The runs failed or were stopped: ehagp closes the pipe unwritten. The folder holds no logs at all here, which a
+    plain start reports with exit status 2: the waiting script never looks."""
+    (tmp_path / "empty").mkdir()
+    code, err, _ = wait_fd_draw(tmp_path / "empty", write=None)
+    assert code == 0, err
+    assert err == ""
+    assert not list((tmp_path / "empty").iterdir())
+
+
+def test_a_wait_fd_that_is_not_open_is_an_error_naming_it(tmp_path):
+    r = subprocess.run([sys.executable, str(TOOLS / "plot_figures.py"), str(tmp_path), "--wait-fd", "97"],
+                       capture_output=True, text=True, timeout=300)
+    assert r.returncode == 2
+    assert "--wait-fd 97: Bad file descriptor" in r.stderr and "Traceback" not in r.stderr
+
+
+UNSKIPPED = f"""
+import runpy, sys
+import matplotlib.figure, matplotlib.backends.backend_agg, matplotlib.lines  # every Artist class made as matplotlib makes it
+sys.path.insert(0, {str(TOOLS)!r})
+assert "Properties" in matplotlib.lines.Line2D.set.__doc__
+sys.argv = [{str(TOOLS / "plot_figures.py")!r}, *sys.argv[1:]]
+runpy.run_path(sys.argv[0], run_name="__main__")
+"""
+
+
+def test_figures_are_the_same_bytes_with_the_property_docs_matplotlib_would_make(tmp_path, cli):
+    """figure_setup skips the docstrings and set() signatures matplotlib makes for its Artist classes on import; a
+    process that imported matplotlib before it has them all, and draws the same bytes."""
+    r = cli("compare", "--scenario", "cobem2019", "--set", "simulation.duration_s=5", "--no-figures",
+            "--out", tmp_path / "skipped")  # the literal scenario: a diverged run's inset and title too
+    assert r.returncode == 3, r.stderr  # ehagp's status for a diverged run (SMC+GP, at 3.66 s), its outputs written
+    shutil.copytree(tmp_path / "skipped", tmp_path / "made")
+    probe = subprocess.run([sys.executable, "-c", f"import sys; sys.path.insert(0, {str(TOOLS)!r}); import figure_setup, "
+                            "matplotlib.lines; print(repr(matplotlib.lines.Line2D.set.__doc__))"],
+                           capture_output=True, text=True, timeout=120)
+    assert probe.returncode == 0 and "Properties" not in probe.stdout, probe.stdout + probe.stderr
+    skipped = subprocess.run([sys.executable, str(TOOLS / "plot_figures.py"), str(tmp_path / "skipped")],
+                             capture_output=True, text=True, timeout=300)
+    made = subprocess.run([sys.executable, "-c", UNSKIPPED, str(tmp_path / "made")],
+                          capture_output=True, text=True, timeout=300)
+    assert skipped.returncode == 0, skipped.stderr
+    assert made.returncode == 0, made.stderr
+    figures = {p.name: p.read_bytes() for p in sorted((tmp_path / "skipped").glob("fig*"))}
+    assert len(figures) == 4
+    assert figures == {p.name: p.read_bytes() for p in sorted((tmp_path / "made").glob("fig*"))}
