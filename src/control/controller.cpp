@@ -169,20 +169,16 @@ SmcController::SmcController(const ControllerParams& params, const TrajectoryPar
   switch (compensator_kind_) {
     case CompensatorKind::kNone: compensator_ = std::make_unique<NoCompensator>(); break;
     case CompensatorKind::kOracle: {
-      const GpCompensatorParams& g = params_.gp;
-      auto gp = params_.oracle_learns ? std::make_unique<GpCompensator>(feature_map_.dim(), g.window, g.hyper,
-                                                                         make_window_policy(g.policy))
-                                      : nullptr;
+      std::unique_ptr<GpCompensator> gp;
+      if (params_.oracle_learns) gp = window_gp();
       gp_ = gp.get();
       compensator_ = std::make_unique<OracleCompensator>(std::move(gp));
       break;
     }
     case CompensatorKind::kGp: {
       const GpCompensatorParams& g = params_.gp;
-      const bool with_gp = g.basis == GpBasis::kNone || g.basis_residual_gp;
-      auto gp = with_gp ? std::make_unique<GpCompensator>(feature_map_.dim(), g.window, g.hyper,
-                                                          make_window_policy(g.policy))
-                        : nullptr;
+      std::unique_ptr<GpCompensator> gp;
+      if (g.basis == GpBasis::kNone || g.basis_residual_gp) gp = window_gp();
       gp_ = gp.get();
       if (g.basis == GpBasis::kNone) {
         compensator_ = std::move(gp);
@@ -197,6 +193,11 @@ SmcController::SmcController(const ControllerParams& params, const TrajectoryPar
       break;
     }
   }
+}
+
+std::unique_ptr<GpCompensator> SmcController::window_gp() const {
+  const GpCompensatorParams& g = params_.gp;
+  return std::make_unique<GpCompensator>(feature_map_.dim(), g.window, g.hyper, make_window_policy(g.policy));
 }
 
 GpCompensator* SmcController::gp_compensator() noexcept { return gp_; }
@@ -312,9 +313,6 @@ ControlOutput SmcController::step(const TickInput& in) noexcept {
   const double e_dot = out.x_hat[1] - out.ref.velocity;
   const double e_ddot = out.x_hat[2] - out.ref.acceleration;
   diag.s = e_ddot + 2.0 * p.lambda * e_dot + p.lambda * p.lambda * e;  // eq. (10)
-  // a_hat^T e: the nominal model's own response to the tracking error, which the reference-residual label adds
-  // to what the loop fed back (docs/envelope.md).
-  const double model_response = nominal_a_.a0 * e + nominal_a_.a1 * e_dot + nominal_a_.a2 * e_ddot;
   const ReferenceSample ff_ref = feedforward_ ? ahead(out.ref, p.feedforward_lead_ticks * clock_.period_s()) : out.ref;
   const double fh = f_hat(out.x_hat, ff_ref);
   const ModelFeedforward::Gains gains = feedforward_ ? feedforward_->gains(ff_ref) : ModelFeedforward::Gains{};
@@ -387,9 +385,11 @@ ControlOutput SmcController::step(const TickInput& in) noexcept {
   f_hat_prev_ = diag.f_hat;
   d_hat_prev_ = diag.d_hat;
   sigma_prev_ = diag.sigma_d;
-  // reference-residual: plus the model's own response to the error, a_hat^T e (the plant's f - f_hat(x_d)), so
-  // that the label is d* up to e''': e''' + a^T e + feedback = d* - d_hat inside the loop.
-  feedback_prev_ = params_.label == LabelSource::kReferenceResidual ? feedback + model_response : feedback;
+  // reference-residual: plus the nominal model's own response to the error, a_hat^T e (the plant's f - f_hat(x_d)),
+  // so that the label is d* up to e''': e''' + a^T e + feedback = d* - d_hat inside the loop (docs/envelope.md).
+  feedback_prev_ = params_.label == LabelSource::kReferenceResidual
+                       ? feedback + (nominal_a_.a0 * e + nominal_a_.a1 * e_dot + nominal_a_.a2 * e_ddot)
+                       : feedback;
   xddot_prev_ = out.x_hat[2];
   alignment_.push(features);
   return out;
