@@ -169,16 +169,20 @@ SmcController::SmcController(const ControllerParams& params, const TrajectoryPar
   switch (compensator_kind_) {
     case CompensatorKind::kNone: compensator_ = std::make_unique<NoCompensator>(); break;
     case CompensatorKind::kOracle: {
-      std::unique_ptr<GpCompensator> gp;
-      if (params_.oracle_learns) gp = window_gp();
+      const GpCompensatorParams& g = params_.gp;
+      auto gp = params_.oracle_learns ? std::make_unique<GpCompensator>(feature_map_.dim(), g.window, g.hyper,
+                                                                         make_window_policy(g.policy))
+                                      : nullptr;
       gp_ = gp.get();
       compensator_ = std::make_unique<OracleCompensator>(std::move(gp));
       break;
     }
     case CompensatorKind::kGp: {
       const GpCompensatorParams& g = params_.gp;
-      std::unique_ptr<GpCompensator> gp;
-      if (g.basis == GpBasis::kNone || g.basis_residual_gp) gp = window_gp();
+      const bool with_gp = g.basis == GpBasis::kNone || g.basis_residual_gp;
+      auto gp = with_gp ? std::make_unique<GpCompensator>(feature_map_.dim(), g.window, g.hyper,
+                                                          make_window_policy(g.policy))
+                        : nullptr;
       gp_ = gp.get();
       if (g.basis == GpBasis::kNone) {
         compensator_ = std::move(gp);
@@ -193,11 +197,6 @@ SmcController::SmcController(const ControllerParams& params, const TrajectoryPar
       break;
     }
   }
-}
-
-std::unique_ptr<GpCompensator> SmcController::window_gp() const {
-  const GpCompensatorParams& g = params_.gp;
-  return std::make_unique<GpCompensator>(feature_map_.dim(), g.window, g.hyper, make_window_policy(g.policy));
 }
 
 GpCompensator* SmcController::gp_compensator() noexcept { return gp_; }

@@ -90,8 +90,6 @@ class SmcController final : public Controller {
   double f_hat(const std::array<double, 3>& x_hat, const ReferenceSample& ref) const noexcept;
   // f_hat plus, with the model-inverse feed-forward, B(u) - b_hat u (see step()).
   double model_f_hat(double fh, double u, const ModelFeedforward::Gains& gains) const noexcept;
-  // A window GP of [gp] on the law's features (the GP's own, the basis's residual or the oracle's).
-  std::unique_ptr<GpCompensator> window_gp() const;
   GpCompensator* gp_compensator() noexcept;
 
   ControllerParams params_;
