@@ -22,10 +22,27 @@ def _interrupt(signum, _frame):
     raise KeyboardInterrupt(signal.Signals(signum).name)
 
 
-# ehagp forwards Ctrl-C (SIGINT), SIGTERM and SIGHUP to the script: each unwinds through save(), which removes its
-# .partial, and run() turns it into exit status 130.
-for _sig in (signal.SIGTERM, signal.SIGHUP):
-    signal.signal(_sig, _interrupt)
+def _interruptible():
+    """ehagp forwards Ctrl-C (SIGINT), SIGTERM and SIGHUP to the script: each unwinds through save(), which removes its
+    .partial, and run() turns it into exit status 130."""
+    signal.signal(signal.SIGINT, signal.default_int_handler)
+    for sig in (signal.SIGTERM, signal.SIGHUP):
+        signal.signal(sig, _interrupt)
+
+
+def _quit(_signum, _frame):
+    os._exit(INTERRUPTED)
+
+
+# A script that ehagp starts before its runs (--wait-fd, wait_for_go) ends at once and says nothing on any of them
+# until it is told to draw: the runs were stopped, and ehagp says so. Raised there, a KeyboardInterrupt would come out
+# of whatever import it stopped as a traceback, or as another error (matplotlib's __set_name__ hooks wrap it in a
+# RuntimeError). So a script that waits imports this module before anything else.
+if "--wait-fd" in sys.argv[1:]:
+    for _sig in (signal.SIGINT, signal.SIGTERM, signal.SIGHUP):
+        signal.signal(_sig, _quit)
+else:
+    _interruptible()
 
 
 def _without_property_docs(artist):
@@ -54,7 +71,7 @@ except ImportError:
     print(f"{os.path.basename(sys.argv[0])}: matplotlib is missing: apt-get install python3-matplotlib",
           file=sys.stderr)
     sys.exit(NO_MATPLOTLIB)
-except KeyboardInterrupt:  # while loading, before any figure (ehagp starts a script before its runs): nothing to say
+except KeyboardInterrupt:  # while loading, before any figure: nothing to say (ehagp says it was interrupted)
     os._exit(INTERRUPTED)
 gc.freeze()
 gc.enable()
@@ -257,9 +274,13 @@ def warm():
 def wait_for_go(fd):
     """Waits for one byte on the inherited file descriptor fd, which ehagp writes when the runs whose figures this
     script draws are done (it starts the script first, so that matplotlib loads while they compute): True on the byte,
-    False when fd reaches its end without one (the runs failed or were stopped: nothing to draw)."""
+    False when fd reaches its end without one (the runs failed or were stopped: nothing to draw). Told, the script is
+    interruptible as any other: a signal unwinds through save()."""
     with os.fdopen(fd, "rb", buffering=0) as f:  # OSError for a descriptor this process does not have
-        return f.read(1) != b""
+        told = f.read(1) != b""
+    if told:
+        _interruptible()
+    return told
 
 
 def draw_shared(jobs):

@@ -16,12 +16,12 @@ A diverged run is marked by a dotted vertical line and "diverged at t = ..." in 
 shared panels come from the runs that did not diverge. Exit status 2 if a DIR holds no log.csv, 3 without
 matplotlib (tools/figure_setup.py). Uses Debian's numpy and matplotlib.
 """
-import argparse
+import figure_setup  # noqa: I100  (first: silent on a signal until told to draw, with --wait-fd; exits 3 without matplotlib)
+import argparse  # noqa: I100
 import functools
 import pathlib
 import sys
 
-import figure_setup  # noqa: I100  (first: exits 3 without matplotlib)
 from figure_setup import figure, save, set_ylim
 import matplotlib
 import numpy as np
@@ -230,8 +230,6 @@ def main():
             figure_setup.warm()
             if not figure_setup.wait_for_go(a.wait_fd):
                 return 0
-        except KeyboardInterrupt:  # the runs were stopped: nothing drawn, and ehagp says so
-            return figure_setup.INTERRUPTED
         except OSError as e:
             p.error(f"--wait-fd {a.wait_fd}: {e.strerror}: give a file descriptor this process inherited, open to read")
 

@@ -3,6 +3,7 @@
 
 #include <filesystem>
 #include <iostream>
+#include <memory>
 #include <sstream>
 
 #include "command.hpp"
@@ -175,18 +176,18 @@ int reproduce(const ReproduceOptions& o) {
   std::vector<Metrics> tuned_runs;
   std::error_code ignored;
   fs::remove(fs::path(o.out) / "report.md", ignored);  // never left beside the results of another run
-  std::vector<std::string> dirs;
+  const std::vector<std::string> dirs{(fs::path(o.out) / literal.name).string(), (fs::path(o.out) / tuned.name).string()};
+  // Both scenarios' figures by one Python process (one start of matplotlib), started before the runs so that it loads
+  // while they compute; a run that fails or is stopped ends it unasked, drawing nothing (experiment.hpp).
+  const std::unique_ptr<StartedFigureScript> script = start_figures(dirs, figure_formats(o.no_figures, o.pdf), stop);
   for (const Scenario* s : {&literal, &tuned}) {
-    dirs.push_back((fs::path(o.out) / s->name).string());
     warn_outside_envelope(*s, std::cerr);
-    CompareResult r = compare_to_dir(*s, dirs.back(), stop, Figures::kNone, std::cerr, {}, paper_kinds());
+    CompareResult r = compare_to_dir(*s, dirs[s == &literal ? 0 : 1], stop, Figures::kNone, std::cerr, {}, paper_kinds());
     (s == &literal ? literal_runs : tuned_runs) = r.runs;
     all.insert(all.end(), r.runs.begin(), r.runs.end());
   }
-  // Both scenarios' figures by one Python process (one start of matplotlib).
-  const Figures formats = figure_formats(o.no_figures, o.pdf);
   const FigureResult figures =
-      formats == Figures::kNone || stop.load() ? FigureResult::kNotAsked : draw_figures(dirs, formats, stop, std::cerr);
+      !script || stop.load() ? FigureResult::kNotAsked : draw_started_figures(*script, dirs, std::cerr);
   const bool figures_failed = figures == FigureResult::kFailed;
   if (stop.load()) {
     std::cerr << "reproduce: interrupted; the runs finished so far are in " << o.out << "\n";

@@ -196,10 +196,4 @@ std::string metrics_table_legend() {
   return out;
 }
 
-FigureResult draw_figures(const std::vector<std::string>& dirs, Figures formats, const std::atomic<bool>& stop,
-                          std::ostream& log) {
-  return figures_written(dirs, run_figure_script("plot_figures.py", figure_args(dirs, formats), stop, log, "figures"),
-                         log);
-}
-
 }  // namespace ehagp::cli

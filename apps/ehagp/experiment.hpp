@@ -54,15 +54,11 @@ std::string metrics_table(const std::vector<Metrics>& runs);
 // What each column of metrics_table means, with its unit (from the metrics schema): a Markdown list.
 std::string metrics_table_legend();
 
-// Runs tools/plot_figures.py once on every compare folder of dirs (one Python
-// process for all of them; figure_script.hpp), with --pdf for kPngPdf. Says on
-// log how to get matplotlib when it is missing (kSkipped).
-FigureResult draw_figures(const std::vector<std::string>& dirs, Figures formats, const std::atomic<bool>& stop,
-                          std::ostream& log);
-
-// The same script started before the runs of the compare folders dirs (StartedFigureScript: matplotlib loads while
-// they compute; the folders are created first, as a script may write into them); nullptr for Figures::kNone.
-// draw_started_figures tells it the runs are done and waits for the figures: draw_figures' result and messages.
+// tools/plot_figures.py on every compare folder of dirs (one Python process for all of them; figure_script.hpp),
+// with --pdf for kPngPdf, started before their runs (StartedFigureScript: matplotlib loads while they compute; the
+// folders are created first, as a script may write into them); nullptr for Figures::kNone.
+// draw_started_figures tells it the runs are done and waits for the figures: the script's result, with where the
+// figures went or how to get matplotlib when it is missing (kSkipped) said on log.
 // Destroyed untold (a run failed or was stopped), it ends the script, which draws nothing.
 std::unique_ptr<StartedFigureScript> start_figures(const std::vector<std::string>& dirs, Figures formats,
                                                    const std::atomic<bool>& stop);

@@ -294,6 +294,38 @@ def test_a_script_whose_wait_ends_without_the_byte_draws_nothing_and_says_nothin
     assert not list((tmp_path / "empty").iterdir())
 
 
+def _when(pid, stage):
+    """Whether the process pid has reached stage: "importing" once numpy's core is mapped (matplotlib imports it, after
+    figure_setup's first lines), "waiting" once it sleeps reading a pipe (--wait-fd's)."""
+    if stage == "importing":
+        return "_multiarray_umath" in pathlib.Path(f"/proc/{pid}/maps").read_text()
+    return pathlib.Path(f"/proc/{pid}/wchan").read_text().endswith("pipe_read")
+
+
+@pytest.mark.parametrize("sig", ["SIGINT", "SIGTERM", "SIGHUP"])
+@pytest.mark.parametrize("stage", ["importing", "waiting"])
+def test_a_signal_before_it_is_told_to_draw_ends_it_at_once_and_silently(tmp_path, stage, sig):
+    """ehagp starts the script before its runs: a Ctrl-C during them reaches the script as it imports matplotlib or
+    waits, and ehagp says it was interrupted. The script exits 130 without a word (a KeyboardInterrupt raised inside
+    an import came out as a traceback, or as matplotlib's RuntimeError) and draws nothing."""
+    r, w = os.pipe()
+    p = subprocess.Popen([sys.executable, str(TOOLS / "plot_figures.py"), str(tmp_path), "--wait-fd", str(r)],
+                         pass_fds=(r,), stderr=subprocess.PIPE, text=True)
+    os.close(r)
+    try:
+        deadline = time.monotonic() + 60.0
+        while not _when(p.pid, stage):
+            assert p.poll() is None and time.monotonic() < deadline, f"the script never reached {stage}"
+            time.sleep(0.001)
+        p.send_signal(getattr(signal, sig))
+        _, err = p.communicate(timeout=300)
+    finally:
+        os.close(w)
+    assert p.returncode == 130, err
+    assert err == ""
+    assert not list(tmp_path.iterdir())
+
+
 def test_a_wait_fd_that_is_not_open_is_an_error_naming_it(tmp_path):
     r = subprocess.run([sys.executable, str(TOOLS / "plot_figures.py"), str(tmp_path), "--wait-fd", "97"],
                        capture_output=True, text=True, timeout=300)

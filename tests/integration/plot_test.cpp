@@ -151,15 +151,19 @@ TEST_F(PlotCommand, ReproduceShowsADivergedRunAsDashesAndWarnsOfClampsOnTheTermi
 // waits for that byte (or the pipe's end) and then runs `then` with it in `got`, its arguments in `a`.
 class EarlyFigureScript : public CliFolderTest {
  protected:
-  CliResult compare_with_script(const std::string& then) {
+  // ehagp args with the stand-in as tools/plot_figures.py: `first` runs at its start, before it waits.
+  CliResult with_script(std::vector<std::string> args, const std::string& then, const std::string& first = "") {
     const fs::path tools = root_ / "tools";
     fs::create_directory(tools);
     write_text(tools / "plot_figures.py",
-               "import os, sys, time\n"
-               "a = sys.argv[1:]\n"
+               "import os, signal, sys, time\n"
+               "a = sys.argv[1:]\n" + first +
                "got = os.read(int(a[a.index('--wait-fd') + 1]), 1)\n" + then);
-    return run_cli({{"compare", "--set", "simulation.duration_s=2", "--controllers", "smc,smc-gp", "--out", "c"}, work_,
-                    {{"EHAGP_TOOLS_DIR", tools.string()}}, RLIM_INFINITY, 0});
+    return run_cli({std::move(args), work_, {{"EHAGP_TOOLS_DIR", tools.string()}}, RLIM_INFINITY, 0});
+  }
+  CliResult compare_with_script(const std::string& then) {
+    return with_script({"compare", "--set", "simulation.duration_s=2", "--controllers", "smc,smc-gp", "--out", "c"},
+                       then);
   }
 };
 
@@ -185,6 +189,58 @@ TEST_F(EarlyFigureScript, AFailedRunEndsItWithoutAWordOfFigures) {
   EXPECT_EQ(r.err, plain.err);  // the run's error alone, the same words
   EXPECT_EQ(r.err.find("figures"), std::string::npos) << r.err;
   EXPECT_EQ(slurp(work_ / "script.txt"), "b''");  // written before ehagp exited: it waited for the script
+}
+
+// Issue 25, round five: reproduce starts the script once, for both scenarios' folders, before their six runs, and
+// tells it when all six are written.
+TEST_F(EarlyFigureScript, ReproduceTellsItOnceEveryRunOfBothScenariosIsWritten) {
+  const CliResult r = with_script(
+      {"reproduce", "--out", "r"},
+      "done = all(os.path.exists(os.path.join(d, k, 'metrics.json')) for d in a[:2] for k in ('smc', 'smc-gp', "
+      "'smc-oracle'))\n"
+      "open('script.txt', 'w').write(f'{got!r} {done} {a[:2]}')\n");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(slurp(work_ / "script.txt"), "b'1' True ['r/cobem2019', 'r/cobem2019-tuned']");
+  EXPECT_NE(r.err.find("figures: written to r/cobem2019\nfigures: written to r/cobem2019-tuned\n"), std::string::npos)
+      << r.err;
+  EXPECT_TRUE(fs::exists(work_ / "r" / "report.md"));
+}
+
+// A run of the second scenario fails after the script started: reproduce's message and status are those without
+// figures, the script reads the pipe's end and has ended by the time ehagp exits.
+TEST_F(EarlyFigureScript, AFailedReproduceRunEndsItWithoutAWordOfFigures) {
+  fs::create_directories(work_ / "r" / "cobem2019-tuned");
+  write_text(work_ / "r" / "cobem2019-tuned" / "smc-gp", "a file where the run's folder goes");
+  const CliResult r = with_script({"reproduce", "--out", "r"}, "time.sleep(0.5)\nopen('script.txt', 'w').write(repr(got))\n");
+  const CliResult plain = cli({"reproduce", "--out", "r", "--no-figures"});
+  EXPECT_NE(r.code, 0);
+  EXPECT_EQ(r.code, plain.code);
+  EXPECT_EQ(r.err, plain.err);
+  EXPECT_EQ(r.err.find("figures"), std::string::npos) << r.err;
+  EXPECT_EQ(slurp(work_ / "script.txt"), "b''");
+  EXPECT_FALSE(fs::exists(work_ / "r" / "report.md"));
+}
+
+// Ctrl-C during the runs (the stand-in sends it to ehagp as it starts, while the runs compute; the signal ehagp
+// forwards to it only interrupts its read, which Python resumes): ehagp's lines alone (the envelope warnings and that
+// it was interrupted), exit 130, and the script is never told to draw: it reads the pipe's end. The stand-in first
+// looks whether the byte is there already (all six runs done before it started, on a loaded machine): then the
+// signal came too late to test anything.
+TEST_F(EarlyFigureScript, CtrlCDuringReproducesRunsEndsItUntold) {
+  const CliResult r = with_script({"reproduce", "--out", "r"}, "open('script.txt', 'w').write(f'{early} {got!r}')\n",
+                                  "import select\n"
+                                  "signal.signal(signal.SIGINT, lambda *_: None)\n"
+                                  "early = bool(select.select([int(a[a.index('--wait-fd') + 1])], [], [], 0)[0])\n"
+                                  "os.kill(os.getppid(), signal.SIGINT)\n");
+  if (slurp(work_ / "script.txt") == "True b'1'") GTEST_SKIP() << "the runs were done before the stand-in started";
+  EXPECT_EQ(slurp(work_ / "script.txt"), "False b''");
+  EXPECT_EQ(r.code, 130) << r.err;
+  const std::string last = "reproduce: interrupted; the runs finished so far are in r\n";
+  ASSERT_GE(r.err.size(), last.size()) << r.err;
+  EXPECT_EQ(r.err.substr(r.err.size() - last.size()), last) << r.err;
+  EXPECT_EQ(r.err.find("figures"), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find("Traceback"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(work_ / "r" / "report.md"));
 }
 
 }  // namespace
