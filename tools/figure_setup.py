@@ -67,6 +67,7 @@ try:
     _without_property_docs(matplotlib.artist)  # before the modules that define the Artist classes are imported
     from matplotlib.backends.backend_agg import FigureCanvasAgg
     from matplotlib.figure import Figure
+    from matplotlib.ticker import FixedLocator, NullLocator
 except ImportError:
     print(f"{os.path.basename(sys.argv[0])}: matplotlib is missing: apt-get install python3-matplotlib",
           file=sys.stderr)
@@ -146,6 +147,29 @@ def output_target(path):
         raise OutputError(f"{path}: is a directory: the output must be a file name")
     raise OutputError(f"{path}: is a socket, block device or other special file: the output must be a regular file, "
                       "a FIFO or a character device such as /dev/null")
+
+
+def settle_axes(fig):
+    """What each axis of fig computes again at every draw, and twice (its ticks, and once more for the label beside
+    them), fixed once as it would compute it, when every limit is set: the locations of its major and minor ticks
+    that lie in its view (a FixedLocator: the ticks just outside it, which matplotlib makes and then does not draw,
+    are not made) and, for an axis without a label, the place of that label (an empty text, never drawn: its place
+    is found from the extents of the tick labels of the axis and of those it shares). The same pixels
+    (test_settled_axes_draw_the_same_bytes); about 4 % fewer instructions in the drawing (docs/benchmarks.md)."""
+    for ax in fig.axes:
+        for axis in (ax.xaxis, ax.yaxis):
+            transform = axis.get_transform()
+            lo, hi = sorted(transform.transform(sorted(axis.get_view_interval())))
+            slack = 1e-10 * (hi - lo)  # the tolerance of matplotlib's test of a tick in view (_interval_contains_close)
+            for ticker in (axis.major, axis.minor):  # shared among the axes of a sharex/sharey group: fixed once
+                if isinstance(ticker.locator, (FixedLocator, NullLocator)):
+                    continue
+                locs = ticker.locator()
+                ticker.locator = FixedLocator([loc for loc, at in zip(locs, transform.transform(locs))
+                                               if lo - slack <= at <= hi + slack])
+                ticker.locator.set_axis(axis)
+            if not axis.label.get_text():
+                axis.set_label_coords(0.0, 0.0)
 
 
 def _png(fig, dpi):

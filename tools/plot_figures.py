@@ -22,7 +22,7 @@ import functools
 import pathlib
 import sys
 
-from figure_setup import figure, save, set_ylim
+from figure_setup import figure, set_ylim
 import matplotlib
 import numpy as np
 from run_logs import RunError, controller_kinds, diverged, kind_style, load_run, readable
@@ -72,6 +72,12 @@ def divergence_inset(ax, run, values, ylabel):
 def time_axis(ax, runs):
     ax.set_xlim(0.0, max(r["log"]["t"][-1] for r in runs))
     ax.set_xlabel("t (s)")
+
+
+def save(fig, path):
+    """The figure, every limit set, written (figure_setup.save) once its axes are settled (figure_setup.settle_axes)."""
+    figure_setup.settle_axes(fig)
+    figure_setup.save(fig, path)
 
 
 def legend_above(ax, ncol=2):

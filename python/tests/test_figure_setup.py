@@ -363,3 +363,35 @@ def test_figures_are_the_same_bytes_with_the_property_docs_matplotlib_would_make
     figures = {p.name: p.read_bytes() for p in sorted((tmp_path / "skipped").glob("fig*"))}
     assert len(figures) == 4
     assert figures == {p.name: p.read_bytes() for p in sorted((tmp_path / "made").glob("fig*"))}
+
+
+UNSETTLED = f"""
+import runpy, sys
+sys.path.insert(0, {str(TOOLS)!r})
+import figure_setup
+figure_setup.settle_axes = lambda fig: None  # every tick located and every label placed by matplotlib at each draw
+sys.argv = [{str(TOOLS / "plot_figures.py")!r}, *sys.argv[1:]]
+runpy.run_path(sys.argv[0], run_name="__main__")
+"""
+
+
+def test_settled_axes_draw_the_same_bytes(tmp_path, cli):
+    """plot_figures.py fixes each axis's ticks in view and an empty label's place once (figure_setup.settle_axes):
+    the PNGs and PDFs are those matplotlib draws locating and placing them itself, on the literal scenario (a diverged
+    run's inset on a log axis, panels sharing t) and the tuned one."""
+    for scenario, seconds, status in (("cobem2019", 5, 3), ("cobem2019-tuned", 4, 0)):
+        r = cli("compare", "--scenario", scenario, "--set", f"simulation.duration_s={seconds}", "--no-figures",
+                "--out", tmp_path / "settled" / scenario)
+        assert r.returncode == status, r.stderr
+    shutil.copytree(tmp_path / "settled", tmp_path / "unsettled")
+    folders = {how: [str(tmp_path / how / s) for s in ("cobem2019", "cobem2019-tuned")] for how in ("settled", "unsettled")}
+    settled = subprocess.run([sys.executable, str(TOOLS / "plot_figures.py"), *folders["settled"], "--pdf"],
+                             capture_output=True, text=True, timeout=300)
+    unsettled = subprocess.run([sys.executable, "-c", UNSETTLED, *folders["unsettled"], "--pdf"],
+                               capture_output=True, text=True, timeout=300)
+    assert settled.returncode == 0, settled.stderr
+    assert unsettled.returncode == 0, unsettled.stderr
+    drawn = {how: {p.relative_to(tmp_path / how): p.read_bytes() for p in sorted((tmp_path / how).glob("*/fig*"))}
+             for how in ("settled", "unsettled")}
+    assert len(drawn["settled"]) == 2 * 4 * 2
+    assert drawn["settled"] == drawn["unsettled"]
