@@ -68,6 +68,7 @@ try:
     from matplotlib.backends.backend_agg import FigureCanvasAgg
     from matplotlib.figure import Figure
     from matplotlib.ticker import FixedLocator, NullLocator
+    from matplotlib.transforms import Bbox, IdentityTransform, blended_transform_factory
 except ImportError:
     print(f"{os.path.basename(sys.argv[0])}: matplotlib is missing: apt-get install python3-matplotlib",
           file=sys.stderr)
@@ -100,6 +101,48 @@ def figure(width, height, left, right, bottom, top, hspace=None, wspace=None):
     fig.subplots_adjust(left=left / width, right=1.0 - right / width, bottom=bottom / height,
                         top=1.0 - top / height, hspace=hspace, wspace=wspace)
     return fig
+
+
+_KEPT = {}  # reused(): the figures of this process by layout
+
+
+def reused(layout, make):
+    """(fig, axes) made by make() for this layout (a hashable of everything make() depends on), once per process: a
+    later figure of the layout gets them back emptied as new (_empty), and skips making its axes and their ticks,
+    the most of matplotlib's time after the drawing itself (docs/benchmarks.md, round five); its renderer, and the
+    mathtext parsed on it, are reused too. The same bytes as a new figure (test_reused_figures_draw_the_same_bytes)."""
+    kept = _KEPT.get(layout)
+    if kept is None:
+        kept = _KEPT[layout] = make()
+    else:
+        _empty(kept[0])
+    return kept
+
+
+def _empty(fig):
+    """Every artist the previous figure added to fig's axes removed (lines, patches, collections, texts, legends,
+    insets), and what its calls changed in them as new axes have it: both scales linear with their default locators
+    and formatters (settle_axes fixed them), no data limits, autoscaling on, no labels, each axis label placed by
+    matplotlib again (settle_axes fixed an empty one's) on its own transform."""
+    for ax in fig.axes:
+        for artist in [*ax.child_axes, *ax.lines, *ax.patches, *ax.collections, *ax.texts, *ax.images]:
+            artist.remove()
+        if ax.legend_ is not None:
+            ax.legend_.remove()
+        ax.set_xscale("linear")
+        ax.set_yscale("linear")
+        ax.dataLim.set_points(Bbox.null().get_points())
+        ax.ignore_existing_data_limits = True
+        ax.set_autoscale_on(True)
+        ax.set_xlabel("")
+        ax.set_ylabel("")
+        ax.set_title("")
+        if not ax.xaxis._autolabelpos:
+            ax.xaxis._autolabelpos = True
+            ax.xaxis.label.set_transform(blended_transform_factory(ax.transAxes, IdentityTransform()))
+        if not ax.yaxis._autolabelpos:
+            ax.yaxis._autolabelpos = True
+            ax.yaxis.label.set_transform(blended_transform_factory(IdentityTransform(), ax.transAxes))
 
 
 def set_ylim(ax, arrays, pad=0.06):

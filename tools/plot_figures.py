@@ -32,6 +32,7 @@ REFERENCE = dict(color="k", lw=0.9, ls=(0, (4, 2)), zorder=5)  # dashed, on top 
 WIDTH = 3.5  # in, one paper column
 ZOOM_S = 2.0  # length of the window of fig3b's second panel
 VISIBLE = 0.01  # a band narrower than this share of its panel's height cannot be seen
+REUSED = 0.55  # a figure drawn on the reused axes of the previous one of its layout, in its weight (CPU, round five)
 # Titles at the top of their axes, not placed by a search over the tick labels above them at each draw (about 7 % of the
 # drawing time): the only titles here are the insets', whose log y-axes have no offset text to dodge.
 matplotlib.rcParams["axes.titley"] = 1.0
@@ -80,6 +81,15 @@ def save(fig, path):
     figure_setup.save(fig, path)
 
 
+def panels(rows, height, sharex=False, **margins):
+    """A figure WIDTH x height of rows panels one above the other, placed by fixed margins (figure_setup.figure), and
+    its axes: those of this process's previous figure of the same layout, emptied (figure_setup.reused)."""
+    def make():
+        fig = figure(WIDTH, height, **margins)
+        return fig, list(fig.subplots(rows, 1, sharex=sharex, squeeze=False)[:, 0])
+    return figure_setup.reused((rows, height, sharex, tuple(sorted(margins.items()))), make)
+
+
 def legend_above(ax, ncol=2):
     ax.legend(loc="lower center", bbox_to_anchor=(0.5, 1.0), ncol=ncol, frameon=False, borderaxespad=0.2,
               handlelength=1.8, columnspacing=1.0)
@@ -88,8 +98,7 @@ def legend_above(ax, ncol=2):
 
 
 def fig2a_tracking(runs, out, suffix):
-    fig = figure(WIDTH, 2.5, left=0.5, right=0.1, bottom=0.36, top=0.58)
-    ax = fig.subplots()
+    fig, (ax,) = panels(1, 2.5, left=0.5, right=0.1, bottom=0.36, top=0.58)
     ref = max(runs, key=lambda r: len(r["log"]["t"]))["log"]  # the longest log carries the whole reference
     for r in runs:
         ax.plot(r["log"]["t"], 1e3 * r["log"]["x"], label=r["label"], **r["style"])
@@ -103,8 +112,7 @@ def fig2a_tracking(runs, out, suffix):
 
 
 def fig2b_control(runs, out, suffix):
-    fig = figure(WIDTH, 2.5, left=0.55, right=0.1, bottom=0.36, top=0.58)
-    ax = fig.subplots()
+    fig, (ax,) = panels(1, 2.5, left=0.55, right=0.1, bottom=0.36, top=0.58)
     for r in runs:
         ax.plot(r["log"]["t"], r["log"]["u"], label=r["label"], **r["style"])
         mark_divergence(ax, r)
@@ -119,9 +127,8 @@ def fig3a_error(runs, out, suffix):
     """One panel per controller sharing t, each with its own y-scale: the errors differ by orders of magnitude.
     A diverged run's panel is scaled on its readable rows, with an inset of |e| over its whole duration."""
     height = 0.5 + 1.35 * len(runs)
-    fig = figure(WIDTH, height, left=0.6, right=0.1, bottom=0.36, top=0.08, hspace=0.1)
-    axes = fig.subplots(len(runs), 1, sharex=True, squeeze=False)
-    for ax, r in zip(axes[:, 0], runs):
+    fig, axes = panels(len(runs), height, sharex=True, left=0.6, right=0.1, bottom=0.36, top=0.08, hspace=0.1)
+    for ax, r in zip(axes, runs):
         e = 1e3 * r["log"]["e"]
         ax.plot(r["log"]["t"], e, label=r["label"], **r["style"])
         ax.axhline(0.0, color="0.7", lw=0.5, zorder=0)
@@ -131,7 +138,7 @@ def fig3a_error(runs, out, suffix):
             divergence_inset(ax, r, e, "|e| (mm)")
         ax.set_ylabel("e (mm)")
         ax.legend(loc="best")
-    time_axis(axes[-1, 0], runs)
+    time_axis(axes[-1], runs)
     save(fig, out / f"fig3a_error{suffix}")
 
 
@@ -148,8 +155,7 @@ def fig3b_disturbance(run, out, zoom_t0, suffix):
     log = run["log"]
     t, d, d_hat, two_sigma = log["t"], log["d_true"], log["d_hat"], 2.0 * log["sigma_d"]
     t0 = min(zoom_t0, max(t[readable(run)][-1] - ZOOM_S, 0.0))  # a diverged run: the window ends before the blow-up
-    fig = figure(WIDTH, 5.0, left=0.62, right=0.17, bottom=0.36, top=0.42, hspace=0.32)
-    top, middle, bottom = fig.subplots(3, 1)
+    fig, (top, middle, bottom) = panels(3, 5.0, left=0.62, right=0.17, bottom=0.36, top=0.42, hspace=0.32)
     band_label = r"$\hat d \pm 2\sigma_d$"
     hidden = []
     for ax, shown in ((top, np.ones_like(t, dtype=bool)), (middle, (t >= t0) & (t <= t0 + ZOOM_S))):
@@ -192,10 +198,10 @@ def fig3b_disturbance(run, out, zoom_t0, suffix):
 
 
 def jobs(folder, out, zoom, suffixes, say):
-    """The figures of one compare folder into out, one (weight, work) job per figure and suffix (.png, .pdf), its
-    logs read here; None when it holds no run. say(message) reports what is missing. The weights are the figures'
-    PNG drawing times in units of fig2b's (CPU, the fastest of three rounds on the reproduce and compare folders,
-    round four): fig3a 0.8 and 0.6 per panel or inset (a diverged run's), fig3b 3.2."""
+    """The figures of one compare folder into out, one (kind, weight, work) job per figure and suffix (.png, .pdf),
+    kind naming both, its logs read here; None when it holds no run. say(message) reports what is missing. The
+    weights are the figures' PNG drawing times in units of fig2b's (CPU, the fastest of three rounds on the reproduce
+    and compare folders, round four): fig3a 0.8 and 0.6 per panel or inset (a diverged run's), fig3b 3.2."""
     runs = load(folder)
     if not runs:
         say(f"no {{{','.join(controller_kinds())}}}/log.csv in {folder}")
@@ -207,13 +213,26 @@ def jobs(folder, out, zoom, suffixes, say):
         say(f"no run with a GP (sigma_d > 0) in {folder}; fig3b_disturbance not drawn")
     found = []
     for suffix in suffixes:
-        found += [(1.2, functools.partial(fig2a_tracking, runs, out, suffix)),
-                  (1.0, functools.partial(fig2b_control, runs, out, suffix)),
-                  (0.8 + 0.6 * (len(runs) + sum(map(diverged, runs))),
+        found += [(("fig2a", suffix), 1.2, functools.partial(fig2a_tracking, runs, out, suffix)),
+                  (("fig2b", suffix), 1.0, functools.partial(fig2b_control, runs, out, suffix)),
+                  (("fig3a", suffix), 0.8 + 0.6 * (len(runs) + sum(map(diverged, runs))),
                    functools.partial(fig3a_error, runs, out, suffix))]
         if gp:
-            found.append((3.2, functools.partial(fig3b_disturbance, gp[0], out, zoom, suffix)))
+            found.append((("fig3b", suffix), 3.2, functools.partial(fig3b_disturbance, gp[0], out, zoom, suffix)))
     return found
+
+
+def by_kind(found):
+    """The (kind, weight, work) jobs of every folder as one (weight, work) job per kind, its figures drawn in turn by
+    one process: each after the first reuses the first's axes (panels), at about REUSED of its weight."""
+    kinds = {}
+    for kind, weight, work in found:
+        kinds.setdefault(kind, []).append((weight, work))
+
+    def in_turn(works):
+        return lambda: max([work() or 0 for work in works])
+    return [(group[0][0] + REUSED * sum(w for w, _ in group[1:]), in_turn([work for _, work in group]))
+            for group in kinds.values()]
 
 
 def main():
@@ -243,7 +262,7 @@ def main():
         print(f"plot_figures: {message}", file=sys.stderr)
 
     # Every log read first, then the figures drawn by this process and forked copies of it (one per processor),
-    # each figure by one of them: the same bytes as one process drawing them all.
+    # each kind of figure by one of them: the same bytes as one process drawing them all.
     status, work = 0, []
     for folder in a.dirs:
         try:
@@ -255,7 +274,7 @@ def main():
             status = 2
         else:
             work += found
-    return max(status, figure_setup.draw_shared(work))
+    return max(status, figure_setup.draw_shared(by_kind(work)))
 
 
 if __name__ == "__main__":

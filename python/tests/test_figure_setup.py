@@ -395,3 +395,26 @@ def test_settled_axes_draw_the_same_bytes(tmp_path, cli):
              for how in ("settled", "unsettled")}
     assert len(drawn["settled"]) == 2 * 4 * 2
     assert drawn["settled"] == drawn["unsettled"]
+
+
+def test_reused_figures_draw_the_same_bytes(tmp_path, cli):
+    """A process drawing the figures of several compare folders draws each kind in turn on the axes of its previous
+    figure of that layout, emptied (figure_setup.reused): the PNGs and PDFs are those of a process per folder, with
+    the literal scenario's insets (two diverged runs) before and after the tuned scenario's figures."""
+    for scenario, seconds, status in (("cobem2019", 5, 3), ("cobem2019-tuned", 4, 0)):
+        r = cli("compare", "--scenario", scenario, "--set", f"simulation.duration_s={seconds}", "--no-figures",
+                "--out", tmp_path / "new" / scenario)
+        assert r.returncode == status, r.stderr
+    drawn = {}
+    for how, order in (("new", None), ("literal first", ("cobem2019", "cobem2019-tuned")),
+                       ("tuned first", ("cobem2019-tuned", "cobem2019"))):
+        if order:
+            shutil.copytree(tmp_path / "new", tmp_path / how)
+        for folders in ([[s] for s in ("cobem2019", "cobem2019-tuned")] if order is None else [order]):
+            r = subprocess.run([sys.executable, str(TOOLS / "plot_figures.py"), *(str(tmp_path / how / s) for s in folders),
+                                "--pdf"], capture_output=True, text=True, timeout=300, preexec_fn=one_processor)
+            assert r.returncode == 0, r.stderr
+        drawn[how] = {p.relative_to(tmp_path / how): p.read_bytes() for p in sorted((tmp_path / how).glob("*/fig*"))}
+    assert len(drawn["new"]) == 2 * 4 * 2
+    assert drawn["literal first"] == drawn["new"]
+    assert drawn["tuned first"] == drawn["new"]
