@@ -13,8 +13,11 @@ ROOT = pathlib.Path(__file__).resolve().parents[2]
 TIDY = shutil.which("clang-tidy-14") or shutil.which("clang-tidy")
 pytestmark = pytest.mark.skipif(TIDY is None, reason="no clang-tidy")
 
-COPIED = "std::size_t probe(std::string s) { return s.size() + kExtra; }\n"  # performance-unnecessary-value-param
-CLEAN = "std::size_t probe(const std::string& s) { return s.size() + kExtra; }\n"
+# A type with a copy constructor of its own, expensive to copy for performance-unnecessary-value-param, and no standard
+# header to parse: clang-tidy takes 0.2 s on the unit (with std::string and <string>, 4 s; this file's tests 35 s in CI).
+HEAVY = "struct Heavy {\n  Heavy(const Heavy& other);\n  std::size_t n;\n};\n"
+COPIED = "std::size_t probe(Heavy h) { return h.n + kExtra; }\n"  # performance-unnecessary-value-param
+CLEAN = "std::size_t probe(const Heavy& h) { return h.n + kExtra; }\n"
 
 
 def project(tmp_path, body):
@@ -24,7 +27,7 @@ def project(tmp_path, body):
     header = tmp_path / "include" / "extra.hpp"
     if not header.exists():
         header.write_text("#pragma once\n#include <cstddef>\ninline constexpr std::size_t kExtra = 1;\n")
-    (tmp_path / "src" / "probe.cpp").write_text('#include <string>\n#include "extra.hpp"\n' + body)
+    (tmp_path / "src" / "probe.cpp").write_text('#include "extra.hpp"\n' + HEAVY + body)
     unit = tmp_path / "src" / "probe.cpp"
     db = tmp_path / "db"
     db.mkdir(exist_ok=True)
@@ -44,7 +47,7 @@ def lint(tmp_path, *extra):
 def test_failures_are_not_cached_and_clean_units_are_skipped_until_a_source_changes(tmp_path):
     project(tmp_path, COPIED)
     code, err = lint(tmp_path)
-    assert code == 1 and "performance-unnecessary-value-param" in err and "probe.cpp:3:" in err, err
+    assert code == 1 and "performance-unnecessary-value-param" in err and "probe.cpp:6:" in err, err
     code, err = lint(tmp_path)
     assert code == 1 and "1 with diagnostics" in err, err  # reported again: a failure is never cached
 
