@@ -35,10 +35,10 @@ constexpr std::array<ControllerKind, 5> kKinds{{
     {"smc-oracle", "SMC+oracle", "0.45", "SMC + the true d (simulator only: the bound a compensator can reach)", kSmcReads, true, true,
      CompensatorKind::kOracle, nullptr, make_smc},
     {"p-ff", "P+FF", "C2", "P position loop + lag, model feed-forward, dead-zone inverse (the textbook servo)",
-     "[p_ff], [nominal], controller.u_max_V, [differentiator] (x_hat only)", false, false, CompensatorKind::kNone,
+     "[p_ff], [nominal], controller.u_max_V, controller.feedforward_lead_ticks, [differentiator] (x_hat only)", false, false, CompensatorKind::kNone,
      &ControllerParams::p_ff, make_p_ff},
     {"pid-ff", "PID+FF", "C4", "PID (derivative on the estimate, anti-windup) + the same feed-forward",
-     "[pid_ff], [nominal], controller.u_max_V, [differentiator] (x_hat' of the D term)", false, false,
+     "[pid_ff], [nominal], controller.u_max_V, controller.feedforward_lead_ticks, [differentiator] (x_hat' of the D term)", false, false,
      CompensatorKind::kNone, &ControllerParams::pid_ff, make_pid_ff},
 }};
 

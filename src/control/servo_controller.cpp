@@ -7,6 +7,7 @@
 #include "ehagp/common/field_error.hpp"
 #include "ehagp/common/text.hpp"
 #include "ehagp/common/validate.hpp"
+#include "ehagp/control/reference_sample.hpp"
 
 namespace ehagp {
 
@@ -26,6 +27,7 @@ ServoController::ServoController(const ControllerParams& params, const ServoPara
     : servo_(servo),
       with_pid_(with_pid),
       u_max_V_(params.smc.u_max_V),
+      lead_s_(params.smc.feedforward_lead_ticks * control_period_s),
       clock_(control_period_s),
       reference_(trajectory) {
   params.validate();
@@ -97,9 +99,10 @@ ControlOutput ServoController::step(const TickInput& in) noexcept {
   double c = gains_.kp_V_m * e;
   if (with_pid_) c += gains_.ki_V_ms * integral_ + gains_.kd_V_s_m * (out.ref.velocity - out.x_hat[1]);
   lag_state_ = lag_pole_ * lag_state_ + (1.0 - lag_pole_) * c;  // exact discrete first-order lag
-  const double w_ff = feedforward(out.ref);
-  const double w = w_ff + lag_state_;
-  double u = deadzone_inverse(w * pressure_factor(out.ref, w));
+  // The feed-forward of the reference lead_s_ ahead: 0.5 Tc is the middle of the zero-order hold.
+  const ReferenceSample ff_ref = ahead(out.ref, lead_s_);
+  const double w = feedforward(ff_ref) + lag_state_;
+  double u = deadzone_inverse(w * pressure_factor(ff_ref, w));
   bool saturated = false;
   if (u_max_V_ > 0.0 && std::abs(u) > u_max_V_) {
     u = std::copysign(u_max_V_, u);

@@ -110,10 +110,11 @@ Scenario envelope_scenario(const Scenario& base, const std::string& name, double
                            const SensorParams& sensor) {
   Scenario s = rate_aware_scenario(base, name, control_rate_hz, sensor);
   const double omega_h = std::sqrt(derived_quantities(s.controller.nominal).a.a1);
-  const double r = std::min(1.0, control_rate_hz / kEnvelopeReferenceRateHz);
+  const double r = std::clamp(control_rate_hz / kEnvelopeReferenceRateHz, kEnvelopeObserverRateFloor, 1.0);
   ControllerParams& c = s.controller;
   c.smc.u_max_V = kEnvelopeAmplifierV;
   c.smc.feedforward = FeedforwardKind::kModelInverse;
+  c.smc.feedforward_lead_ticks = kEnvelopeFeedforwardLeadTicks;
   c.nominal_model = false;
   c.label = LabelSource::kFeedbackError;
   c.gp.prior_mean = GpPriorMean::kZero;

@@ -125,8 +125,9 @@ Scenario rate_scenario(const RateScenario& r) {
   return s;
 }
 
-// The envelope design (docs/envelope.md) at 500 Hz and 1 kHz (not 100 Hz: it chatters there), realistic sensor, +-10 V.
+// The envelope design (docs/envelope.md) at 100 Hz, 500 Hz and 1 kHz, realistic sensor, +-10 V.
 constexpr RateScenario kEnvelopeScenarios[] = {
+    {"cobem2019-100hz-envelope", 100.0, true},
     {"cobem2019-500hz-envelope", 500.0, true},
     {"cobem2019-1khz-envelope", 1000.0, true},
 };

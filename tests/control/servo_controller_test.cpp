@@ -144,5 +144,34 @@ TEST(ServoController, TracksAFastCosineOnTheNominalPlant) {
   }
 }
 
+// The zero-order hold applies each u for a tick: a feed-forward of the reference at the tick lags it by Tc / 2 on
+// average. Taken half a tick ahead (controller.feedforward_lead_ticks = 0.5) it does not: at 100 Hz on a 3 Hz
+// cosine the servo loops' steady error falls by far more than 3x (the lag alone is 2 pi f A Tc / 2 = 5 mm/s x 5 ms).
+TEST(ServoController, FeedforwardHalfATickAheadMakesUpForTheHold) {
+  const auto steady_rms = [](const char* kind, double lead_ticks) {
+    Scenario s = builtin_scenario("cobem2019-100hz");
+    select_controller(s, kind);
+    s.controller.smc.feedforward_lead_ticks = lead_ticks;
+    s.trajectory.amplitude_m = 0.1 * 19.8e-3 / (2.0 * std::numbers::pi * 3.0);
+    s.trajectory.period_s = 1.0 / 3.0;
+    s.simulation.duration_s = 5.0;
+    const ScenarioRun run = run_scenario(s);
+    EXPECT_FALSE(run.metrics.diverged) << kind;
+    double sum = 0.0;
+    std::size_t n = 0;
+    for (const TickRecord& r : run.record.ticks) {
+      if (r.t < 2.5) continue;
+      sum += std::pow(r.x[0] - r.control.ref.position, 2);
+      ++n;
+    }
+    return std::sqrt(sum / static_cast<double>(n));
+  };
+  for (const char* kind : {"p-ff", "pid-ff"}) {
+    const double at_the_tick = steady_rms(kind, 0.0);
+    const double mid_hold = steady_rms(kind, 0.5);
+    EXPECT_LT(mid_hold, at_the_tick / 3.0) << kind << ": " << at_the_tick << " m at the tick, " << mid_hold << " m";
+  }
+}
+
 }  // namespace
 }  // namespace ehagp

@@ -79,19 +79,27 @@ TEST(EnvelopeScenario, TheObserverOnTheTrackingErrorTracksAt3Hz) {
 }
 
 // Issue 22: the oracle (the same law fed d*) must bound the learned law. d* alone lacks what the sampled loop
-// adds (the hold, the feedback through the true dead zone), which the learned law learns: 3.7x worse at
-// 1 Hz / 50 % mismatched and 7.8x at 0.3 Hz / 50 % nominal (session 8). With its GP on what d* leaves
-// (controller.oracle_learns, the envelope scenario's default) it is within 1.1x.
+// adds through the true dead zone, which the learned law learns: on the grid's 10 mm step (2.5 s rise), mismatched,
+// d* alone is 6x worse than the learned law (session 9; with the feed-forward half a tick ahead the cosines'
+// hold is no longer part of it). With its GP on what d* leaves (controller.oracle_learns, the envelope
+// scenario's default) it is within 1.1x, on the step and on the cosines.
 TEST(EnvelopeScenario, TheOracleBoundsTheLearnedLaw) {
-  for (const auto& [f, plant] : {std::pair{1.0, kMismatch}, std::pair{0.3, std::vector<std::string>{}}}) {
-    const std::vector<std::string> sets = join(cosine(f, 0.5), plant);
+  const std::vector<std::string> step{"trajectory.kind=step", "trajectory.amplitude_m=0.01", "trajectory.offset_m=0",
+                                      "trajectory.start_time_s=1", "trajectory.rise_time_s=2.5",
+                                      "simulation.duration_s=6"};
+  const std::vector<std::vector<std::string>> references{join(step, kMismatch), join(cosine(1.0, 0.5), kMismatch),
+                                                         cosine(0.3, 0.5)};
+  for (std::size_t i = 0; i < references.size(); ++i) {
+    const std::vector<std::string>& sets = references[i];
     const Result learned = run("cobem2019-1khz-envelope", "smc-gp", sets);
     const Result oracle = run("cobem2019-1khz-envelope", "smc-oracle", sets);
-    const Result truth_alone = run("cobem2019-1khz-envelope", "smc-oracle", join(sets, {"controller.oracle_learns=false"}));
-    ASSERT_FALSE(oracle.diverged) << f << " Hz";
-    EXPECT_LE(oracle.steady_rms_m, 1.1 * learned.steady_rms_m) << f << " Hz, learned " << learned.steady_rms_m;
-    EXPECT_GT(truth_alone.steady_rms_m, 2.0 * learned.steady_rms_m) << f << " Hz";
+    ASSERT_FALSE(oracle.diverged) << "reference " << i;
+    EXPECT_LE(oracle.steady_rms_m, 1.1 * learned.steady_rms_m) << "reference " << i << ", learned " << learned.steady_rms_m;
   }
+  const Result learned = run("cobem2019-1khz-envelope", "smc-gp", references[0]);
+  const Result truth_alone =
+      run("cobem2019-1khz-envelope", "smc-oracle", join(references[0], {"controller.oracle_learns=false"}));
+  EXPECT_GT(truth_alone.steady_rms_m, 2.0 * learned.steady_rms_m) << "the step, learned " << learned.steady_rms_m;
 }
 
 TEST(EnvelopeScenario, TracksTheNominalPlantWithinTwoPercent) {
@@ -104,7 +112,7 @@ TEST(EnvelopeScenario, TracksTheNominalPlantWithinTwoPercent) {
 }
 
 TEST(EnvelopeScenario, EveryRateStaysBoundedOnTheMismatchedPlant) {
-  for (const char* name : {"cobem2019-500hz-envelope", "cobem2019-1khz-envelope"}) {
+  for (const char* name : {"cobem2019-100hz-envelope", "cobem2019-500hz-envelope", "cobem2019-1khz-envelope"}) {
     const Scenario s = builtin_scenario(name);
     EXPECT_EQ(s.controller.smc.u_max_V, 10.0) << name;
     const Result gp = run(name, "smc-gp", join(cosine(0.3, 0.5), kMismatch));

@@ -45,6 +45,7 @@ class ServoController final : public Controller {
   ServoParams servo_;
   bool with_pid_;
   double u_max_V_;
+  double lead_s_;  // controller.feedforward_lead_ticks * Tc: where the feed-forward takes the reference
   TickClock clock_;
   ReferenceSource reference_;
   ServoModel model_;

@@ -27,8 +27,8 @@ struct SmcParams {
   // and u = B^-1(w) through the nominal dead zone (model_feedforward.hpp, docs/envelope.md).
   FeedforwardKind feedforward = FeedforwardKind::kNone;
   double deadzone_blend_m_s3 = 0.0;  // w_0 of the continuous dead-zone inverse, m/s^3, >= 0 (0 = exact)
-  // kModelInverse: the feed-forward's reference taken this many ticks ahead (0.5: the middle of the
-  // zero-order hold, whose delay is Tc/2), >= 0. 0: at the sample's time.
+  // kModelInverse (and the servo loops p-ff, pid-ff): the feed-forward's reference taken this many ticks
+  // ahead (0.5: the middle of the zero-order hold, whose delay is Tc/2), >= 0. 0: at the sample's time.
   double feedforward_lead_ticks = 0.0;
   // kPosition: the differentiator estimates x, x', x'' from y (the paper). kTrackingError: it estimates
   // e, e', e'' from y - x_d, and x_hat = x_d + e_hat (the reference's derivatives are exact).

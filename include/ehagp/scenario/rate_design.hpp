@@ -71,8 +71,8 @@ Scenario rate_aware_scenario(const Scenario& base, const std::string& name, doub
 // The envelope design (docs/envelope.md, issue 22): a two-degree-of-freedom SMC+GP on a
 // +-kEnvelopeAmplifierV amplifier. The model-inverse feed-forward of the reference from
 // [nominal] (f_hat = -a^T x_d, the dead-zone inverse) carries the motion; the SMC of eq. (12)
-// is the feedback with gains scaled to the hydraulic mode, measured on the envelope grid at 1 kHz
-// and 500 Hz (r = control rate / kEnvelopeReferenceRateHz, at most 1):
+// is the feedback with gains scaled to the hydraulic mode, measured on the envelope grid at 1 kHz,
+// 500 Hz and 100 Hz (r = control rate / kEnvelopeReferenceRateHz, between kEnvelopeObserverRateFloor and 1):
 //   lambda = omega_h / 3, omega_o = r omega_h / 4, omega_s = omega_h / 5;
 // the observer differentiates the tracking error y - x_d (controller.differentiate), so its lag acts
 // on the error alone; the valve basis (gp.basis = valve, valve_basis.hpp) learns the valve's gain,
@@ -81,9 +81,16 @@ Scenario rate_aware_scenario(const Scenario& base, const std::string& name, doub
 // kappa = eta + beta sigma with beta calibrated online (gain_rule = conformal, calibrated_gain.hpp).
 inline constexpr double kEnvelopeAmplifierV = 10.0;
 inline constexpr double kEnvelopeReferenceRateHz = 1000.0;
+// Below 500 Hz the observer keeps omega_h / 8 (at 100 Hz, omega_o Tc = 0.49): measured at 100 Hz on the nominal
+// plant, r = 0.1 (9.8 rad/s) left 3 of the 14 grid points within 1.5x of the tuned baselines, 20-30 rad/s 12,
+// 40-49 rad/s all 14 (docs/envelope.md, session 9).
+inline constexpr double kEnvelopeObserverRateFloor = 0.5;
 inline constexpr double kEnvelopeLambdaPerOmegaH = 1.0 / 3.0;
 inline constexpr double kEnvelopeObserverPerOmegaH = 0.25;
 inline constexpr double kEnvelopeSlidingPerOmegaH = 0.2;
+// Every feed-forward of the design (and of the servo baselines tune writes for it) takes the reference half a
+// tick ahead, the middle of the zero-order hold that applies it (controller.feedforward_lead_ticks).
+inline constexpr double kEnvelopeFeedforwardLeadTicks = 0.5;
 // The smallest boundary layer phi, m/s^2: below kappa / omega_s for every kappa the conformal rule gives.
 inline constexpr double kEnvelopeMinimumLayer = 0.01;
 // The basis regression (docs/envelope.md): sigma_n, m/s^3 (its gain per pair h'Ph / (h'Ph + sigma_n^2)); the

@@ -111,7 +111,7 @@ void visit_scenario_fields(Scenario& s, Visitor&& v) {
   v("controller", "deadzone_blend_m_s3", smc.deadzone_blend_m_s3,
     "w_0: the dead-zone inverse blends linearly for |w| < w_0, m/s^3, >= 0 (0 = exact; model-inverse)");
   v("controller", "feedforward_lead_ticks", smc.feedforward_lead_ticks,
-    "the model-inverse feed-forward's reference this many ticks ahead, >= 0 (0.5: the middle of the zero-order hold)");
+    "the feed-forward's reference (model-inverse; p-ff, pid-ff) this many ticks ahead, >= 0 (0.5: the middle of the zero-order hold)");
   v("controller", "differentiate", smc.differentiate,
     "position: the differentiator estimates x, x', x'' from y (the paper) | tracking-error: e, e', e'' from y - x_d, "
     "x_hat = x_d + e_hat (its lag acts on the error alone)");
