@@ -120,6 +120,18 @@ TEST(ServoController, AntiWindupBoundsTheIntegralInSaturation) {
   EXPECT_LT(ticks_to_reverse, 50);
 }
 
+// RMS of x - x_d over the ticks from t0 on.
+double rms_error_from(const ScenarioRun& run, double t0) {
+  double sum = 0.0;
+  std::size_t n = 0;
+  for (const TickRecord& r : run.record.ticks) {
+    if (r.t < t0) continue;
+    sum += std::pow(r.x[0] - r.control.ref.position, 2);
+    ++n;
+  }
+  return std::sqrt(sum / static_cast<double>(n));
+}
+
 // The figures: on the paper's plant at 1 kHz with the 2 um + 1 um sensor and a +-10 V
 // amplifier, a 1.58 mm cosine at 1 Hz is tracked to <= 3 um RMS in steady state.
 TEST(ServoController, TracksAFastCosineOnTheNominalPlant) {
@@ -131,14 +143,7 @@ TEST(ServoController, TracksAFastCosineOnTheNominalPlant) {
     s.trajectory.period_s = 1.0;
     s.simulation.duration_s = 10.0;
     const ScenarioRun run = run_scenario(s);
-    double sum = 0.0;
-    std::size_t n = 0;
-    for (const TickRecord& r : run.record.ticks) {
-      if (r.t < 5.0) continue;
-      sum += std::pow(r.x[0] - r.control.ref.position, 2);
-      ++n;
-    }
-    EXPECT_LT(std::sqrt(sum / static_cast<double>(n)), 3e-6) << kind;
+    EXPECT_LT(rms_error_from(run, 5.0), 3e-6) << kind;
     EXPECT_FALSE(run.metrics.diverged);
     EXPECT_TRUE(std::isnan(run.metrics.max_kappa)) << "no switching gain: null in metrics.json";
   }
@@ -146,7 +151,7 @@ TEST(ServoController, TracksAFastCosineOnTheNominalPlant) {
 
 // The zero-order hold applies each u for a tick: a feed-forward of the reference at the tick lags it by Tc / 2 on
 // average. Taken half a tick ahead (controller.feedforward_lead_ticks = 0.5) it does not: at 100 Hz on a 3 Hz
-// cosine the servo loops' steady error falls by far more than 3x (the lag alone is 2 pi f A Tc / 2 = 5 mm/s x 5 ms).
+// cosine the servo loops' steady error falls by far more than 3x (the lag alone is 2 pi f A x Tc / 2 = 2 mm/s x 5 ms).
 TEST(ServoController, FeedforwardHalfATickAheadMakesUpForTheHold) {
   const auto steady_rms = [](const char* kind, double lead_ticks) {
     Scenario s = builtin_scenario("cobem2019-100hz");
@@ -157,14 +162,7 @@ TEST(ServoController, FeedforwardHalfATickAheadMakesUpForTheHold) {
     s.simulation.duration_s = 5.0;
     const ScenarioRun run = run_scenario(s);
     EXPECT_FALSE(run.metrics.diverged) << kind;
-    double sum = 0.0;
-    std::size_t n = 0;
-    for (const TickRecord& r : run.record.ticks) {
-      if (r.t < 2.5) continue;
-      sum += std::pow(r.x[0] - r.control.ref.position, 2);
-      ++n;
-    }
-    return std::sqrt(sum / static_cast<double>(n));
+    return rms_error_from(run, 2.5);
   };
   for (const char* kind : {"p-ff", "pid-ff"}) {
     const double at_the_tick = steady_rms(kind, 0.0);
