@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "ehagp/common/field_error.hpp"
+#include "ehagp/common/text.hpp"
 #include "ehagp/common/validate.hpp"
 #include "ehagp/control/calibrated_gain.hpp"
 #include "ehagp/control/label_alignment.hpp"
@@ -54,6 +55,7 @@ void SmcParams::validate() const {
   require_in_range("controller.coverage", coverage, 0.5, 0.9999);
   require_positive("controller.conformal_step", conformal_step);
   require_positive("controller.label_gain", label_gain);
+  require_non_negative("controller.label_observer_bandwidth_rad_s", label_observer_bandwidth_rad_s);
 }
 
 void ControllerParams::validate() const {
@@ -79,6 +81,22 @@ void ControllerParams::validate() const {
                      "differentiator.order = " + value + " is not allowed: the controller needs x'' so it must be >= 2");
   }
   jerk_differentiator.validate("jerk_differentiator");
+  if (smc.label_observer_bandwidth_rad_s > 0.0) {
+    const std::string value = shortest_double(smc.label_observer_bandwidth_rad_s);
+    if (!feedback_label(label)) {
+      throw FieldError("controller.label_observer_bandwidth_rad_s", value,
+                       "0 unless controller.label = \"feedback-error\" or \"reference-residual\"",
+                       "controller.label_observer_bandwidth_rad_s = " + value + " is not allowed with controller.label = \"" +
+                           std::string(mode_name(label)) + "\": it sets the observer of the labels made from the feedback (feedback-error, reference-residual); set it to 0");
+    }
+    if (differentiator.kind != DifferentiatorKind::kHighGain) {
+      throw FieldError("controller.label_observer_bandwidth_rad_s", value,
+                       "0 unless differentiator.kind = \"high-gain\"",
+                       "controller.label_observer_bandwidth_rad_s = " + value +
+                           " is not allowed with differentiator.kind = \"" + std::string(mode_name(differentiator.kind)) +
+                           "\": the label's observer is the [differentiator] at another bandwidth, which only the high-gain observer has; set it to 0");
+    }
+  }
   if (label == LabelSource::kJerkDifferentiator) {
     if (jerk_differentiator.order < 3) {
       const std::string value = std::to_string(jerk_differentiator.order);
@@ -165,6 +183,11 @@ SmcController::SmcController(const ControllerParams& params, const TrajectoryPar
     b_hat_ = 0.5 * (q.b_at_rest_left + q.b_at_rest_right);
   }
   differentiator_ = make_differentiator(params_.differentiator);
+  if (params_.smc.label_observer_bandwidth_rad_s > 0.0) {
+    DifferentiatorParams label_observer = params_.differentiator;
+    label_observer.high_gain_bandwidth_rad_s = params_.smc.label_observer_bandwidth_rad_s;
+    label_differentiator_ = make_differentiator(label_observer);
+  }
   if (params_.label == LabelSource::kJerkDifferentiator) jerk_differentiator_ = make_differentiator(params_.jerk_differentiator);
   switch (compensator_kind_) {
     case CompensatorKind::kNone: compensator_ = std::make_unique<NoCompensator>(); break;
@@ -206,6 +229,7 @@ const OnlineGp* SmcController::gp() const noexcept { return gp_ == nullptr ? nul
 void SmcController::reset() noexcept {
   differentiator_->reset();
   if (jerk_differentiator_) jerk_differentiator_->reset();
+  if (label_differentiator_) label_differentiator_->reset();
   compensator_->reset();
   clock_.reset();
   reference_.reset();
@@ -284,6 +308,24 @@ double SmcController::model_f_hat(double fh, double u, const ModelFeedforward::G
   return feedforward_ ? fh + feedforward_->input_term(u, gains) - b_hat_ * u : fh;
 }
 
+std::array<double, 3> SmcController::label_errors(const ReferenceSample& ref) const noexcept {
+  std::array<double, 3> e{};
+  for (int i = 0; i < 3; ++i) e[i] = label_differentiator_->estimate(i);
+  if (params_.smc.differentiate == DifferentiatedSignal::kPosition) {  // it estimated x: e = x_hat - x_d
+    e[0] -= ref.position;
+    e[1] -= ref.velocity;
+    e[2] -= ref.acceleration;
+  }
+  return e;
+}
+
+double SmcController::feedback_of(const std::array<double, 3>& e, double kappa, double phi) const noexcept {
+  const SmcParams& p = params_.smc;
+  const double s = e[2] + 2.0 * p.lambda * e[1] + p.lambda * p.lambda * e[0];  // eq. (10)
+  const double linear = p.boundary_layer == BoundaryLayer::kLinear ? p.sliding_bandwidth_rad_s * s : 0.0;
+  return 2.0 * p.lambda * e[2] + p.lambda * p.lambda * e[1] + kappa * sat(s / phi) + linear;
+}
+
 ControlOutput SmcController::step(const TickInput& in) noexcept {
   ControlOutput out;
   SmcDiagnostics& diag = out.smc;
@@ -305,8 +347,10 @@ ControlOutput SmcController::step(const TickInput& in) noexcept {
 
   // Algorithm 1 lines 6-8: reference, tracking errors from the estimates, s (eq. 10).
   out.ref = reference_.at(in, time.t, out.flags);
-  differentiator_->update(p.differentiate == DifferentiatedSignal::kTrackingError ? in.y - out.ref.position : in.y, dt);
+  const double observed = p.differentiate == DifferentiatedSignal::kTrackingError ? in.y - out.ref.position : in.y;
+  differentiator_->update(observed, dt);
   if (jerk_differentiator_) jerk_differentiator_->update(in.y, dt);
+  if (label_differentiator_) label_differentiator_->update(observed, dt);
   out.x_hat = state_estimate(out.ref);
   const double e = out.x_hat[0] - out.ref.position;
   const double e_dot = out.x_hat[1] - out.ref.velocity;
@@ -367,9 +411,11 @@ ControlOutput SmcController::step(const TickInput& in) noexcept {
   // Line 13, eq. (12).
   const double w = -fh - diag.d_hat + out.ref.jerk - 2.0 * p.lambda * e_ddot - p.lambda * p.lambda * e_dot -
                    diag.kappa * sat(diag.s / diag.phi) - linear;  // in the printed order: reproduce stays bit for bit
-  // The feedback part of w, for the feedback-error label.
-  const double feedback =
-      2.0 * p.lambda * e_ddot + p.lambda * p.lambda * e_dot + diag.kappa * sat(diag.s / diag.phi) + linear;
+  // The feedback part of w, for the feedback-error label: on the label's own observer's errors if it has one.
+  const std::array<double, 3> label_e = label_differentiator_ ? label_errors(out.ref) : std::array{e, e_dot, e_ddot};
+  const double feedback = label_differentiator_ ? feedback_of(label_e, diag.kappa, diag.phi)
+                                                : 2.0 * p.lambda * e_ddot + p.lambda * p.lambda * e_dot +
+                                                      diag.kappa * sat(diag.s / diag.phi) + linear;
   double u = feedforward_ ? feedforward_->inverse(w, gains) : w / b_hat_;
   if (p.u_max_V > 0.0 && std::abs(u) > p.u_max_V) {
     u = std::copysign(p.u_max_V, u);
@@ -387,7 +433,7 @@ ControlOutput SmcController::step(const TickInput& in) noexcept {
   // reference-residual: plus the nominal model's own response to the error, a_hat^T e (the plant's f - f_hat(x_d)),
   // so that the label is d* up to e''': e''' + a^T e + feedback = d* - d_hat inside the loop (docs/envelope.md).
   feedback_prev_ = params_.label == LabelSource::kReferenceResidual
-                       ? feedback + (nominal_a_.a0 * e + nominal_a_.a1 * e_dot + nominal_a_.a2 * e_ddot)
+                       ? feedback + (nominal_a_.a0 * label_e[0] + nominal_a_.a1 * label_e[1] + nominal_a_.a2 * label_e[2])
                        : feedback;
   xddot_prev_ = out.x_hat[2];
   alignment_.push(features);

@@ -127,6 +127,7 @@ Scenario envelope_scenario(const Scenario& base, const std::string& name, double
   c.smc.differentiate = DifferentiatedSignal::kTrackingError;
   c.differentiator.high_gain_bandwidth_rad_s = r * kEnvelopeObserverPerOmegaH * omega_h;
   c.smc.sliding_bandwidth_rad_s = kEnvelopeSlidingPerOmegaH * omega_h;
+  c.smc.label_observer_bandwidth_rad_s = kEnvelopeLabelObserverPerOmegaH * omega_h;
   // kappa = eta + beta sigma, beta calibrated to 95 % on the observed residual; phi small so that the
   // layer is kappa / omega_s at every kappa (the sliding gain stays omega_s when kappa is small).
   c.smc.gain_rule = GainRule::kConformal;

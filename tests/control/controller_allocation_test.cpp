@@ -27,6 +27,7 @@ struct Case {
   bool envelope = false;  // the envelope design's options: model-inverse feed-forward, conformal kappa
   const char* basis = "none";  // gp.basis
   bool residual_gp = true;     // gp.basis_residual_gp
+  double label_observer = 0.0;  // controller.label_observer_bandwidth_rad_s (> 0: the high-gain differentiator)
 };
 
 void PrintTo(const Case& c, std::ostream* os) { *os << c.name; }
@@ -54,6 +55,10 @@ TEST_P(ControllerAllocation, StepAllocatesNothing) {
   p.gp.basis = parse_mode<GpBasis>("gp.basis", c.basis);
   p.gp.basis_residual_gp = c.residual_gp;
   p.gp.basis_drift = 0.1;
+  if (c.label_observer > 0.0) {
+    p.differentiator.kind = DifferentiatorKind::kHighGain;
+    p.smc.label_observer_bandwidth_rad_s = c.label_observer;
+  }
   SimulatedController ctrl(p, TrajectoryParams{}, 0.01, EhaParams{});
 
   double checksum = 0.0;
@@ -85,7 +90,8 @@ INSTANTIATE_TEST_SUITE_P(
                       Case{"envelope_feedback_error", "smc-gp", "feedback-error", "fifo", {"s"}, true},
                       Case{"envelope_oracle", "smc-oracle", "estimate-difference", "fifo", {"s"}, true},
                       Case{"envelope_valve_basis", "smc-gp", "feedback-error", "fifo", {"s"}, true, "valve"},
-                      Case{"envelope_valve_basis_alone", "smc-gp", "feedback-error", "fifo", {"s"}, true, "valve", false}),
+                      Case{"envelope_valve_basis_alone", "smc-gp", "feedback-error", "fifo", {"s"}, true, "valve", false},
+                      Case{"envelope_label_observer", "smc-gp", "feedback-error", "fifo", {"s"}, true, "valve", true, 150.0}),
     [](const auto& param_info) { return std::string(param_info.param.name); });
 
 // The rig's path: a streamed reference, late and missed samples, and a warm start.

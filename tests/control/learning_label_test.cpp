@@ -14,6 +14,7 @@
 
 #include "ehagp/common/field_error.hpp"
 #include "ehagp/control/controller.hpp"
+#include "ehagp/estimate/differentiator.hpp"
 #include "ehagp/plant/eha_params.hpp"
 #include "ehagp/scenario/run_scenario.hpp"
 #include "ehagp/scenario/scenario.hpp"
@@ -87,6 +88,50 @@ TEST(LearningLabel, FeedbackErrorIsDhatPlusGammaTimesTheFeedback) {
 TEST(LearningLabel, ReferenceResidualAddsTheModelsDriftAtTheError) {
   expect_labels_by_hand(LabelSource::kReferenceResidual, 1.0);
   expect_labels_by_hand(LabelSource::kReferenceResidual, 0.05);
+}
+
+// controller.label_observer_bandwidth_rad_s: the label's feedback is eq. (12)'s feedback at the errors of a second
+// high-gain observer of that bandwidth, here a separate Differentiator fed the same signal (y - x_d when the law
+// differentiates the tracking error, y when it differentiates the position); the law's own x_hat stays its
+// [differentiator]'s, at 40 rad/s.
+TEST(LearningLabel, TheLabelsObserverMakesTheLabelsFeedback) {
+  for (const DifferentiatedSignal signal : {DifferentiatedSignal::kTrackingError, DifferentiatedSignal::kPosition}) {
+    ControllerParams p = learning_params(LabelSource::kFeedbackError, 0.7);
+    p.differentiator.kind = DifferentiatorKind::kHighGain;
+    p.differentiator.high_gain_bandwidth_rad_s = 40.0;
+    p.smc.differentiate = signal;
+    p.smc.label_observer_bandwidth_rad_s = 150.0;
+    DifferentiatorParams label_params = p.differentiator;
+    label_params.high_gain_bandwidth_rad_s = 150.0;
+    const std::unique_ptr<Differentiator> label_observer = make_differentiator(label_params);
+    TrajectoryParams t;
+    t.kind = TrajectoryKind::kCosine;
+    t.amplitude_m = 1e-3;
+    t.period_s = 1.0;
+    SmcController c(p, t, 1e-3);
+    ControlOutput prev = c.step({0.0, 0.0});
+    label_observer->update(signal == DifferentiatedSignal::kTrackingError ? 0.0 - prev.ref.position : 0.0, 1e-3);
+    double largest_gap = 0.0;  // between the label's errors and the law's own
+    for (int k = 1; k < 400; ++k) {
+      const double time = k * 1e-3;
+      const double y = 1.2e-3 * (1.0 - std::cos(2.0 * std::numbers::pi * time)) + 3e-6 * std::sin(37.0 * k);
+      const ControlOutput out = c.step({time, y});
+      // The label of tick k is made from tick k-1: the observer's estimates after the sample of k-1.
+      ControlOutput by_hand = prev;
+      for (int i = 0; i < 3; ++i) by_hand.x_hat[i] = label_observer->estimate(i);
+      if (signal == DifferentiatedSignal::kTrackingError) {
+        by_hand.x_hat[0] += prev.ref.position;
+        by_hand.x_hat[1] += prev.ref.velocity;
+        by_hand.x_hat[2] += prev.ref.acceleration;
+      }
+      largest_gap = std::max(largest_gap, std::abs(by_hand.x_hat[2] - prev.x_hat[2]));
+      const double expected = label_by_hand(p, by_hand, false);
+      EXPECT_NEAR(out.smc.label, expected, 1e-9 * (1.0 + std::abs(expected))) << "tick " << k;
+      label_observer->update(signal == DifferentiatedSignal::kTrackingError ? y - out.ref.position : y, 1e-3);
+      prev = out;
+    }
+    EXPECT_GT(largest_gap, 1e-4) << "the two observers must differ for the test to show anything";
+  }
 }
 
 // RMS of d_hat - d* and of d* over the ticks from t_from on (d_true is d* with controller.residual = reference).
@@ -165,6 +210,15 @@ TEST(LearningLabel, GainAndModelAreValidated) {
   p.smc.feedforward = FeedforwardKind::kModelInverse;
   p.gp.prior_mean = GpPriorMean::kHeldInput;
   expect_refused(p, "gp.prior_mean", "reference-residual");
+  p.gp.prior_mean = GpPriorMean::kZero;
+  p.smc.label_observer_bandwidth_rad_s = -1.0;
+  expect_refused(p, "controller.label_observer_bandwidth_rad_s", ">= 0");
+  p.smc.label_observer_bandwidth_rad_s = 150.0;
+  expect_refused(p, "controller.label_observer_bandwidth_rad_s", "high-gain");  // the default differentiator is levant
+  p.differentiator.kind = DifferentiatorKind::kHighGain;
+  EXPECT_NO_THROW(p.validate());
+  p.label = LabelSource::kEstimateDifference;
+  expect_refused(p, "controller.label_observer_bandwidth_rad_s", "feedback-error");
 }
 
 }  // namespace

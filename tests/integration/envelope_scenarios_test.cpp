@@ -102,6 +102,19 @@ TEST(EnvelopeScenario, TheOracleBoundsTheLearnedLaw) {
   EXPECT_GT(truth_alone.steady_rms_m, 2.0 * learned.steady_rms_m) << "the step, learned " << learned.steady_rms_m;
 }
 
+// At 500 Hz the feedback's observer (omega_o = 49 rad/s) passes a 10 Hz error's e'' 156 degrees late: a label
+// made from it has the wrong sign there and the learners integrate it (26.7 um, 17 % of A, at 10 Hz / 50 %,
+// session 8's "10 Hz does not track"). The label's own observer at 3 omega_h / 8 keeps its phase (session 9).
+TEST(EnvelopeScenario, TheLabelsObserverLetsThe500HzLawLearnAt10Hz) {
+  const double amplitude = 0.5 * 19.8e-3 / (2.0 * std::numbers::pi * 10.0);
+  const Result own = run("cobem2019-500hz-envelope", "smc-gp", cosine(10.0, 0.5));
+  const Result late = run("cobem2019-500hz-envelope", "smc-gp",
+                          join(cosine(10.0, 0.5), {"controller.label_observer_bandwidth_rad_s=0"}));
+  ASSERT_FALSE(own.diverged);
+  EXPECT_LT(own.steady_rms_m, 0.01 * amplitude);
+  EXPECT_GT(late.steady_rms_m, 0.1 * amplitude) << "the feedback's observer for the label: " << late.steady_rms_m << " m";
+}
+
 TEST(EnvelopeScenario, TracksTheNominalPlantWithinTwoPercent) {
   for (double f : {0.03, 0.3, 1.0}) {
     const double amplitude = 0.1 * 19.8e-3 / (2.0 * std::numbers::pi * f);

@@ -87,6 +87,10 @@ class SmcController final : public Controller {
   double observed_jerk(double oracle_jerk, double dt) const noexcept;
   // x, x', x'' from the differentiator: its estimates, or x_d + e_hat (controller.differentiate).
   std::array<double, 3> state_estimate(const ReferenceSample& ref) const noexcept;
+  // e, e', e'' from the label's observer (label_differentiator_ must exist).
+  std::array<double, 3> label_errors(const ReferenceSample& ref) const noexcept;
+  // 2 lambda e'' + lambda^2 e' + kappa sat(s / phi) (+ the linear layer's term): the feedback of eq. (12) at e.
+  double feedback_of(const std::array<double, 3>& e, double kappa, double phi) const noexcept;
   double f_hat(const std::array<double, 3>& x_hat, const ReferenceSample& ref) const noexcept;
   // f_hat plus, with the model-inverse feed-forward, B(u) - b_hat u (see step()).
   double model_f_hat(double fh, double u, const ModelFeedforward::Gains& gains) const noexcept;
@@ -103,6 +107,7 @@ class SmcController final : public Controller {
   FeatureMap feature_map_;
   std::unique_ptr<Differentiator> differentiator_;
   std::unique_ptr<Differentiator> jerk_differentiator_;
+  std::unique_ptr<Differentiator> label_differentiator_;  // controller.label_observer_bandwidth_rad_s > 0
   std::unique_ptr<Compensator> compensator_;
   GpCompensator* gp_ = nullptr;                  // the compensator's window GP (smc-gp; with gp.basis, its residual GP)
   std::optional<ValveBasis> valve_basis_;        // gp.basis = valve

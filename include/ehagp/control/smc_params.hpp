@@ -44,6 +44,12 @@ struct SmcParams {
   // gamma of the feedback-error label (controller.label = feedback-error): label_k = d_hat[k-1] +
   // gamma feedback[k-1], the learning gain of iterative learning control, > 0 (1: the whole feedback).
   double label_gain = 1.0;
+  // The feedback of the feedback-error labels from a second high-gain observer of this bandwidth, rad/s, >= 0
+  // (0: from the feedback's own estimates). The learners average the label over many ticks, so its observer can be
+  // fast and noisy; what it must not be is late: the feedback's observer at omega_o passes e'' with a lag of
+  // 3 atan(omega / omega_o), past 90 degrees where the reference's frequency nears omega_o, and a label that
+  // late makes the learning integrate the wrong sign (docs/envelope.md, session 9).
+  double label_observer_bandwidth_rad_s = 0.0;
 
   // Throws std::invalid_argument naming the field, its value and what is allowed.
   void validate() const;

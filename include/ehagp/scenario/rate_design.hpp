@@ -73,7 +73,7 @@ Scenario rate_aware_scenario(const Scenario& base, const std::string& name, doub
 // [nominal] (f_hat = -a^T x_d, the dead-zone inverse) carries the motion; the SMC of eq. (12)
 // is the feedback with gains scaled to the hydraulic mode, measured on the envelope grid at 1 kHz,
 // 500 Hz and 100 Hz (r = control rate / kEnvelopeReferenceRateHz, between kEnvelopeObserverRateFloor and 1):
-//   lambda = omega_h / 3, omega_o = r omega_h / 4, omega_s = omega_h / 5;
+//   lambda = omega_h / 3, omega_o = r omega_h / 4, omega_s = omega_h / 5, the label's observer 3 omega_h / 8;
 // the observer differentiates the tracking error y - x_d (controller.differentiate), so its lag acts
 // on the error alone; the valve basis (gp.basis = valve, valve_basis.hpp) learns the valve's gain,
 // edge and bulk-modulus errors from the feedback-error label, what the loop adds beyond the model,
@@ -88,6 +88,11 @@ inline constexpr double kEnvelopeObserverRateFloor = 0.5;
 inline constexpr double kEnvelopeLambdaPerOmegaH = 1.0 / 3.0;
 inline constexpr double kEnvelopeObserverPerOmegaH = 0.25;
 inline constexpr double kEnvelopeSlidingPerOmegaH = 0.2;
+// The feedback-error label's own observer (controller.label_observer_bandwidth_rad_s): fast enough that the label's
+// e' and e'' keep their phase up to the envelope's 10 Hz (147 rad/s: e'' lags 3 atan(63 / 147) = 70 degrees there,
+// against 156 degrees for the feedback's observer at 500 Hz), not so fast that its noise swamps the learners
+// (measured on the grid: 120-150 rad/s best; 250 rad/s loses 12 of the 14 nominal points).
+inline constexpr double kEnvelopeLabelObserverPerOmegaH = 3.0 / 8.0;
 // Every feed-forward of the design (and of the servo baselines tune writes for it) takes the reference half a
 // tick ahead, the middle of the zero-order hold that applies it (controller.feedforward_lead_ticks).
 inline constexpr double kEnvelopeFeedforwardLeadTicks = 0.5;

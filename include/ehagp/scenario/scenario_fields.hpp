@@ -124,6 +124,9 @@ void visit_scenario_fields(Scenario& s, Visitor&& v) {
     "makes the model-inverse feed-forward the true plant's inverse (model-inverse only; simulator truth)");
   v("controller", "label_gain", smc.label_gain,
     "gamma of the feedback-error label d_hat[k-1] + gamma feedback[k-1], the learning gain, > 0 (1: the whole feedback)");
+  v("controller", "label_observer_bandwidth_rad_s", smc.label_observer_bandwidth_rad_s,
+    "the feedback-error labels' feedback from a second high-gain observer of this bandwidth, rad/s, >= 0 (0: from the "
+    "feedback's own estimates; > 0 needs differentiator.kind = high-gain)");
   v("controller", "oracle_learns", c.oracle_learns,
     "smc-oracle: false: d_hat = the true residual | true: plus the window GP learning what the truth leaves in the label");
   v("controller", "nominal_model", c.nominal_model,
