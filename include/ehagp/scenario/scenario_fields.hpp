@@ -111,7 +111,7 @@ void visit_scenario_fields(Scenario& s, Visitor&& v) {
   v("controller", "deadzone_blend_m_s3", smc.deadzone_blend_m_s3,
     "w_0: the dead-zone inverse blends linearly for |w| < w_0, m/s^3, >= 0 (0 = exact; model-inverse)");
   v("controller", "feedforward_lead_ticks", smc.feedforward_lead_ticks,
-    "the model-inverse feed-forward's reference this many ticks ahead, >= 0 (0.5: the middle of the zero-order hold)");
+    "the feed-forward's reference (model-inverse; p-ff, pid-ff) this many ticks ahead, >= 0 (0.5: the middle of the zero-order hold)");
   v("controller", "differentiate", smc.differentiate,
     "position: the differentiator estimates x, x', x'' from y (the paper) | tracking-error: e, e', e'' from y - x_d, "
     "x_hat = x_d + e_hat (its lag acts on the error alone)");
@@ -124,6 +124,9 @@ void visit_scenario_fields(Scenario& s, Visitor&& v) {
     "makes the model-inverse feed-forward the true plant's inverse (model-inverse only; simulator truth)");
   v("controller", "label_gain", smc.label_gain,
     "gamma of the feedback-error label d_hat[k-1] + gamma feedback[k-1], the learning gain, > 0 (1: the whole feedback)");
+  v("controller", "label_observer_bandwidth_rad_s", smc.label_observer_bandwidth_rad_s,
+    "the feedback-error labels' feedback from a second high-gain observer of this bandwidth, rad/s, >= 0 (0: from the "
+    "feedback's own estimates; > 0 needs differentiator.kind = high-gain)");
   v("controller", "oracle_learns", c.oracle_learns,
     "smc-oracle: false: d_hat = the true residual | true: plus the window GP learning what the truth leaves in the label");
   v("controller", "nominal_model", c.nominal_model,
