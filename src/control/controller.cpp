@@ -413,9 +413,7 @@ ControlOutput SmcController::step(const TickInput& in) noexcept {
                    diag.kappa * sat(diag.s / diag.phi) - linear;  // in the printed order: reproduce stays bit for bit
   // The feedback part of w, for the feedback-error label: on the label's own observer's errors if it has one.
   const std::array<double, 3> label_e = label_differentiator_ ? label_errors(out.ref) : std::array{e, e_dot, e_ddot};
-  const double feedback = label_differentiator_ ? feedback_of(label_e, diag.kappa, diag.phi)
-                                                : 2.0 * p.lambda * e_ddot + p.lambda * p.lambda * e_dot +
-                                                      diag.kappa * sat(diag.s / diag.phi) + linear;
+  const double feedback = feedback_of(label_e, diag.kappa, diag.phi);
   double u = feedforward_ ? feedforward_->inverse(w, gains) : w / b_hat_;
   if (p.u_max_V > 0.0 && std::abs(u) > p.u_max_V) {
     u = std::copysign(p.u_max_V, u);
