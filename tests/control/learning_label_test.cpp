@@ -59,19 +59,26 @@ double label_by_hand(const ControllerParams& p, const ControlOutput& prev, bool 
   return prev.smc.d_hat + p.smc.label_gain * feedback;
 }
 
-void expect_labels_by_hand(LabelSource label, double gain) {
-  const ControllerParams p = learning_params(label, gain);
+// The reference of the label tests (1 mm cosine, 1 s), and the position they feed the law at tick k (1 kHz): 20 %
+// off the reference, with a 3 um ripple, so that every feedback term is at work.
+TrajectoryParams label_test_reference() {
   TrajectoryParams t;
   t.kind = TrajectoryKind::kCosine;
   t.amplitude_m = 1e-3;
   t.period_s = 1.0;
-  SmcController c(p, t, 1e-3);
+  return t;
+}
+double label_test_position(int k) {
+  return 1.2e-3 * (1.0 - std::cos(2.0 * std::numbers::pi * (k * 1e-3))) + 3e-6 * std::sin(37.0 * k);
+}
+
+void expect_labels_by_hand(LabelSource label, double gain) {
+  const ControllerParams p = learning_params(label, gain);
+  SmcController c(p, label_test_reference(), 1e-3);
   ControlOutput prev = c.step({0.0, 0.0});
   int checked = 0;
   for (int k = 1; k < 400; ++k) {
-    const double time = k * 1e-3;
-    const double y = 1.2e-3 * (1.0 - std::cos(2.0 * std::numbers::pi * time)) + 3e-6 * std::sin(37.0 * k);
-    const ControlOutput out = c.step({time, y});
+    const ControlOutput out = c.step({k * 1e-3, label_test_position(k)});
     const double expected = label_by_hand(p, prev, label == LabelSource::kReferenceResidual);
     EXPECT_NEAR(out.smc.label, expected, 1e-9 * (1.0 + std::abs(expected))) << "tick " << k;
     checked += std::abs(expected - prev.smc.d_hat) > 1.0 ? 1 : 0;  // a label that differs from d_hat
@@ -104,18 +111,13 @@ TEST(LearningLabel, TheLabelsObserverMakesTheLabelsFeedback) {
     DifferentiatorParams label_params = p.differentiator;
     label_params.high_gain_bandwidth_rad_s = 150.0;
     const std::unique_ptr<Differentiator> label_observer = make_differentiator(label_params);
-    TrajectoryParams t;
-    t.kind = TrajectoryKind::kCosine;
-    t.amplitude_m = 1e-3;
-    t.period_s = 1.0;
-    SmcController c(p, t, 1e-3);
+    SmcController c(p, label_test_reference(), 1e-3);
     ControlOutput prev = c.step({0.0, 0.0});
     label_observer->update(signal == DifferentiatedSignal::kTrackingError ? 0.0 - prev.ref.position : 0.0, 1e-3);
     double largest_gap = 0.0;  // between the label's errors and the law's own
     for (int k = 1; k < 400; ++k) {
-      const double time = k * 1e-3;
-      const double y = 1.2e-3 * (1.0 - std::cos(2.0 * std::numbers::pi * time)) + 3e-6 * std::sin(37.0 * k);
-      const ControlOutput out = c.step({time, y});
+      const double y = label_test_position(k);
+      const ControlOutput out = c.step({k * 1e-3, y});
       // The label of tick k is made from tick k-1: the observer's estimates after the sample of k-1.
       ControlOutput by_hand = prev;
       for (int i = 0; i < 3; ++i) by_hand.x_hat[i] = label_observer->estimate(i);
