@@ -9,8 +9,9 @@
    scikit-learn's refit on the same 500 pairs + predict;
 4. a Dask sweep on a LocalCluster of 2 worker processes vs `ehagp sweep --jobs 2`
    (configs/sweeps/throughput.toml, 64 runs; or --dask-runs N: N runs of --dask-duration
-   seconds of cobem2019-tuned SMC+GP, issue 25's row is 2000 runs of 10 s): runs/s and
-   overhead per run, --rounds times alternately.
+   seconds of cobem2019-tuned SMC+GP, issue 25's row is 2000 runs of 10 s): runs/s,
+   overhead per run and CPU of each side, with Dask's default settings and under
+   ehagp.dask_throughput_settings(), --rounds times alternately (a fresh cluster each).
 
     PYTHONPATH=build/release/python /usr/bin/python3 bench/python_bench.py [--skip-dask]
     PYTHONPATH=build/release/python /usr/bin/python3 bench/python_bench.py --only-dask --dask-runs 2000 --rounds 3
@@ -20,6 +21,7 @@ import argparse
 import json
 import os
 import pathlib
+import resource
 import statistics
 import subprocess
 import tempfile
@@ -131,29 +133,59 @@ sensor.seed = {{ dist = "integer", low = 1, high = 1000000000 }}
 """
 
 
-def bench_dask(runs, duration, rounds):
+def cli_sweep(spec, out):
+    """`ehagp sweep --jobs 2` of the spec: its wall and CPU seconds."""
+    before = resource.getrusage(resource.RUSAGE_CHILDREN)
+    t0 = time.perf_counter()
+    subprocess.run([str(BIN / "ehagp"), "sweep", str(spec), "--jobs", "2", "--quiet", "--out", str(out)], check=True,
+                   capture_output=True)
+    after = resource.getrusage(resource.RUSAGE_CHILDREN)
+    return time.perf_counter() - t0, after.ru_utime + after.ru_stime - before.ru_utime - before.ru_stime
+
+
+def process_seconds():
+    return sum(os.times()[:2])
+
+
+def dask_sweep(spec, out, settings):
+    """ehagp.sweep on a LocalCluster(2 processes x 1 thread) started (untimed) under those Dask settings: its wall
+    seconds and the CPU seconds of the driver (client, scheduler and nannies) and of the two workers."""
+    import dask
     import distributed
+    with dask.config.set(settings), distributed.LocalCluster(
+            n_workers=2, threads_per_worker=1, processes=True, host="127.0.0.1", dashboard_address=None) as cluster, \
+            distributed.Client(cluster) as client:
+        client.run(lambda: __import__("ehagp"))  # import on the workers before timing
+        driver, workers = process_seconds(), client.run(process_seconds)
+        t0 = time.perf_counter()
+        r = ehagp.sweep(spec, client=client, out=out)
+        wall = time.perf_counter() - t0
+        driver, workers = process_seconds() - driver, sum(client.run(process_seconds).values()) - sum(workers.values())
+    return r.ran, wall, driver, workers
+
+
+def bench_dask(runs, duration, rounds):
+    """Each round: `ehagp sweep --jobs 2`, then ehagp.sweep on a fresh LocalCluster(2) with Dask's defaults; the CLI
+    again, then a fresh cluster under ehagp.dask_throughput_settings(); the two alternate their order by round."""
+    variants = [("defaults", {}), ("throughput settings", ehagp.dask_throughput_settings())]
+    ratios = {name: [] for name, _ in variants}
     with tempfile.TemporaryDirectory() as d:
         if runs:
             spec = pathlib.Path(d) / "spec.toml"
             spec.write_text(SPEC.format(runs=runs, duration=duration))
         else:
             spec = ROOT / "configs" / "sweeps" / "throughput.toml"
-        with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True, host="127.0.0.1",
-                                      dashboard_address=None) as cluster, distributed.Client(cluster) as client:
-            client.run(lambda: __import__("ehagp"))  # import on the workers before timing
-            for k in range(rounds):  # alternately, so both see the same load
-                t0 = time.perf_counter()
-                subprocess.run([str(BIN / "ehagp"), "sweep", str(spec), "--jobs", "2", "--quiet", "--out",
-                                f"{d}/cli{k}"], check=True, capture_output=True)
-                cli = time.perf_counter() - t0
-                t0 = time.perf_counter()
-                r = ehagp.sweep(spec, client=client, out=f"{d}/dask{k}")
-                dask = time.perf_counter() - t0
-                n = r.ran
-                print(f"round {k + 1}: sweep of {n} runs ({spec.name}): ehagp sweep --jobs 2 {cli:.2f} s "
-                      f"({n / cli:.1f} runs/s); Dask 2 workers {dask:.2f} s ({n / dask:.1f} runs/s, "
-                      f"{cli / dask:.2f}x the CLI): overhead {1e3 * (dask - cli) / n:.2f} ms per run", flush=True)
+        for k in range(rounds):
+            for name, settings in variants if k % 2 == 0 else variants[::-1]:
+                cli, cli_cpu = cli_sweep(spec, f"{d}/cli{k}{name}")
+                n, wall, driver, workers = dask_sweep(spec, f"{d}/dask{k}{name}", settings)
+                ratios[name].append(cli / wall)
+                print(f"round {k + 1}, load {os.getloadavg()[0]:.2f}: {n} runs ({spec.name}): ehagp sweep --jobs 2 "
+                      f"{cli:.2f} s ({n / cli:.0f} runs/s, CPU {cli_cpu:.2f} s); Dask 2 workers, {name}: {wall:.2f} s "
+                      f"({n / wall:.0f} runs/s, CPU driver {driver:.2f} + workers {workers:.2f} s): {cli / wall:.2f}x "
+                      f"the CLI, overhead {1e3 * (wall - cli) / n:.2f} ms per run", flush=True)
+    for name, r in ratios.items():
+        print(f"Dask, {name}: median {statistics.median(r):.2f}x the CLI's runs/s over {len(r)} rounds")
 
 
 def main():

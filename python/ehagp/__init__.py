@@ -14,6 +14,7 @@ stop on Ctrl-C with KeyboardInterrupt.
 
 from __future__ import annotations
 
+import functools
 import json
 import math
 import numbers
@@ -36,7 +37,7 @@ except ImportError as e:  # another interpreter than the one the module is built
 __all__ = [
     "Scenario", "scenario", "scenario_names", "controller_names", "run", "compare", "simulate", "params",
     "RunResult", "Columns", "Controller", "controller_kinds", "DivergedError", "SmcController", "ControlOutput",
-    "OnlineGp", "fit_gp", "FitWarning", "sweep", "SweepResult",
+    "OnlineGp", "fit_gp", "FitWarning", "sweep", "SweepResult", "dask_throughput_settings",
     "log_columns", "RunWarning", "envelope",
 ]
 
@@ -493,7 +494,8 @@ def fit_gp(log, features=("s",), scales=None, max_points: int = 1000, restarts: 
 class SweepResult:
     """A finished sweep: .runs (runs.csv as columns: a pandas DataFrame if pandas is installed,
     else a dict of NumPy arrays), .summary (summary.json as a dict), .summary_markdown, .out_dir,
-    .header and .rows (the text cells of runs.csv)."""
+    .header and .rows (the text cells of runs.csv). .runs is made when first read (a sweep whose caller reads
+    only the files or .rows does not import pandas or parse 2 000 rows: 0.03 s, 0.35 s with the import)."""
 
     def __init__(self, report: dict, out_dir: str):
         self.out_dir = out_dir
@@ -503,7 +505,10 @@ class SweepResult:
         self.summary_markdown = report["summary_markdown"]
         self.ran = report.get("ran")
         self.resumed = report.get("resumed")
-        self.runs = _runs_columns(self.header, self.rows)
+
+    @functools.cached_property
+    def runs(self):
+        return _runs_columns(self.header, self.rows)
 
     def __repr__(self) -> str:
         return f"SweepResult({self.out_dir!r}, runs={len(self.rows)})"
@@ -526,6 +531,16 @@ def _runs_columns(header, rows):
     except ImportError:
         return columns
     return pd.DataFrame(columns)
+
+
+def dask_throughput_settings() -> dict:
+    """Dask configuration for sweeps of many short runs: `with dask.config.set(ehagp.dask_throughput_settings()):`
+    around starting the cluster (a LocalCluster, or the workers' dask.config elsewhere). It slows Dask's own
+    timers (the worker profiler off; the event loop watchdog, the memory monitor and the system monitor each
+    second or five), which on 2 cores cost a tenth of the CPU a sweep of 1 ms runs has. The memory limits are
+    still enforced. The sweep's files are the same with or without it."""
+    from ._dask_sweep import THROUGHPUT_SETTINGS
+    return dict(THROUGHPUT_SETTINGS)
 
 
 def sweep(spec: str | os.PathLike, jobs: int = 0, client=None, out: str | os.PathLike | None = None,

@@ -78,6 +78,7 @@ class SweepResult:
     resumed: int | None
     runs: Any  # pandas.DataFrame, or dict[str, numpy.ndarray] without pandas
 
+def dask_throughput_settings() -> dict[str, Any]: ...
 def sweep(spec: str | os.PathLike[str], jobs: int = ..., client: Any = ..., out: str | os.PathLike[str] | None = ...,
           sets: Sequence[str] = ..., shard: str = ..., keep_logs: bool = ...,
           progress: bool | Callable[[int, int, float], None] | None = ...) -> SweepResult: ...

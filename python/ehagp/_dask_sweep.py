@@ -40,6 +40,17 @@ SHARE_PARTS = 2  # a task once the time per run is known: at most 1/SHARE_PARTS 
 FIRST_SHARE = 32  # a first batch (no time per run known yet) is 1/32 of a thread's share of the plan
 IN_FLIGHT_PER_THREAD = 3  # batches submitted ahead per worker thread: one running, two queued (a slow round trip hidden)
 
+# Dask's own timers that a cluster runs on every process whatever it computes (ehagp.dask_throughput_settings()
+# hands a copy to the user, who sets them before the cluster starts). An idle LocalCluster of 2 workers takes
+# 0.16 CPU-seconds a second with Dask's defaults (a tenth of the two cores a sweep of short runs needs), 0.02 with
+# these (docs/benchmarks.md, round six). Nothing of a sweep's result depends on them.
+THROUGHPUT_SETTINGS = {
+    "distributed.worker.profile.enabled": False,  # the statistical profiler: every thread's stack every 10 ms
+    "distributed.admin.tick.interval": "1s",  # the event loop's watchdog, 20 ms: only its "blocked for" warning
+    "distributed.worker.memory.monitor-interval": "1s",  # 100 ms: the memory limits are still enforced, each second
+    "distributed.admin.system-monitor.interval": "5s",  # 500 ms: the dashboard's CPU and memory plots
+}
+
 
 @functools.lru_cache(maxsize=8)
 def _plan(key):

@@ -75,6 +75,7 @@ def test_local_threads_equal_cli(tmp_path, spec_and_cli_out):
     assert_same_as_cli(tmp_path / "py", cli_out)
     assert r.ran == RUNS and len(r.rows) == RUNS
     assert seen and seen[-1] == (RUNS, RUNS)
+    assert "runs" not in vars(r)  # made when first read: a caller of the files or .rows only does not pay for it
     runs = r.runs
     assert list(runs["index"]) == list(range(RUNS))
     assert float(runs["rms_error_m"][0]) > 0
@@ -117,8 +118,10 @@ def test_bad_spec_is_the_cli_message(tmp_path, cli):
 
 def test_dask_batches_the_runs_and_streams_rows_in_the_plans_order(tmp_path, spec_and_cli_out):
     """Issue 25 item 2: tasks hold several runs (their sizes: test_dask_sweep.py), and runs.csv grows in the
-    plan's order while the sweep runs (each progress call sees a prefix of it)."""
+    plan's order while the sweep runs (each progress call sees a prefix of it). The cluster runs under
+    ehagp.dask_throughput_settings(), which reach its workers and change nothing of the files."""
     distributed = pytest.importorskip("distributed")
+    dask = pytest.importorskip("dask")
 
     spec, cli_out = spec_and_cli_out
     out = tmp_path / "batched"
@@ -129,8 +132,13 @@ def test_dask_batches_the_runs_and_streams_rows_in_the_plans_order(tmp_path, spe
             indices = [int(r[0]) for r in list(csv.reader(f))[1:]]
         seen.append((done, indices))
 
-    with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True, host="127.0.0.1",
-                                  dashboard_address=None) as cluster, distributed.Client(cluster) as client:
+    settings = ehagp.dask_throughput_settings()
+    assert settings["distributed.worker.profile.enabled"] is False
+    with dask.config.set(settings), distributed.LocalCluster(
+            n_workers=2, threads_per_worker=1, processes=True, host="127.0.0.1", dashboard_address=None) as cluster, \
+            distributed.Client(cluster) as client:
+        on_workers = client.run(lambda: {k: dask.config.get(k) for k in settings})
+        assert list(on_workers.values()) == [settings, settings]
         r = ehagp.sweep(spec, client=client, out=out, progress=progress)
     assert r.ran == RUNS
     assert_same_as_cli(out, cli_out)
