@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """The paper's Figures 2 and 3 from output folders of `ehagp compare`, drawn by one process per processor.
 
-Usage: /usr/bin/python3 tools/plot_figures.py DIR... [--out OUTDIR] [--zoom T0] [--pdf] [--wait-fd FD]
+Usage: /usr/bin/python3 tools/plot_figures.py DIR... [--out OUTDIR] [--zoom T0] [--pdf] [--wait-fd FD [--columns-fd FD]]
 
 Each DIR holds <controller>/log.csv and <controller>/metrics.json for any of the controller kinds (ehagp schema --json). Writes into
 OUTDIR (default DIR; --out only with one DIR), each as .png (and .pdf with --pdf), the figures shared among this
@@ -25,7 +25,7 @@ import sys
 from figure_setup import figure, set_ylim
 import matplotlib
 import numpy as np
-from run_logs import RunError, controller_kinds, diverged, kind_style, load_run, readable
+from run_logs import RunError, controller_kinds, diverged, kind_style, load_run, read_column_file, readable
 
 COLUMNS = ("t", "x", "xd", "u", "e", "d_true", "d_hat", "sigma_d")  # the log columns drawn (log.schema.json)
 REFERENCE = dict(color="k", lw=0.9, ls=(0, (4, 2)), zorder=5)  # dashed, on top of the runs that track it
@@ -38,12 +38,13 @@ REUSED = 0.55  # a figure drawn on the reused axes of the previous one of its la
 matplotlib.rcParams["axes.titley"] = 1.0
 
 
-def load(folder):
-    """Runs in a compare folder, in compare's order: dicts with name, label, style, log, metrics (run_logs)."""
+def load(folder, fed):
+    """Runs in a compare folder, in compare's order: dicts with name, label, style, log, metrics (run_logs); a run's
+    columns from fed (name -> its values from run_logs.read_column_file) when it is there, else from its log.csv."""
     runs = []
     for name in controller_kinds():
         if (folder / name / "log.csv").is_file():
-            run = load_run(folder / name, COLUMNS)
+            run = load_run(folder / name, COLUMNS, fed=fed.get(name))
             run["style"] = kind_style(name)
             runs.append(run)
     return runs
@@ -197,12 +198,13 @@ def fig3b_disturbance(run, out, zoom_t0, suffix):
     save(fig, out / f"fig3b_disturbance{suffix}")
 
 
-def jobs(folder, out, zoom, suffixes, say):
+def jobs(folder, fed, out, zoom, suffixes, say):
     """The figures of one compare folder into out, one (kind, weight, work) job per figure and suffix (.png, .pdf),
-    kind naming both, its logs read here; None when it holds no run. say(message) reports what is missing. The
+    kind naming both, its logs read here (or taken from fed: load); None when it holds no run. say(message) reports
+    what is missing. The
     weights are the figures' PNG drawing times in units of fig2b's (CPU, the fastest of three rounds on the reproduce
     and compare folders, round four): fig3a 0.8 and 0.6 per panel or inset (a diverged run's), fig3b 3.2."""
-    runs = load(folder)
+    runs = load(folder, fed)
     if not runs:
         say(f"no {{{','.join(controller_kinds())}}}/log.csv in {folder}")
         return None
@@ -246,9 +248,14 @@ def main():
                    help="before reading the logs, wait for a byte on the inherited file descriptor FD (ehagp starts "
                         "this script while its runs compute and writes it when they are done); FD's end without one: "
                         "nothing drawn, exit status 0")
+    p.add_argument("--columns-fd", type=int, metavar="FD",
+                   help="with --wait-fd: the inherited file descriptor FD of a file into which ehagp writes the runs' "
+                        "log values before it tells this script to draw (read instead of parsing their log.csv)")
     a = p.parse_args()
     if a.out and len(a.dirs) > 1:
         p.error("--out takes one DIR: each DIR's figures go into it")
+    if a.columns_fd is not None and a.wait_fd is None:
+        p.error("--columns-fd comes with --wait-fd: the file is complete only once ehagp writes the byte")
     if a.wait_fd is not None:
         try:
             controller_kinds()  # `ehagp schema --json`, and the first drawing's loads, while the runs compute
@@ -257,6 +264,13 @@ def main():
                 return 0
         except OSError as e:
             p.error(f"--wait-fd {a.wait_fd}: {e.strerror}: give a file descriptor this process inherited, open to read")
+    fed = {}
+    if a.columns_fd is not None:
+        try:
+            fed = read_column_file(a.columns_fd)
+        except OSError as e:
+            p.error(f"--columns-fd {a.columns_fd}: {e.strerror}: give a file descriptor this process inherited, "
+                    "open to read")
 
     def say(message):
         print(f"plot_figures: {message}", file=sys.stderr)
@@ -264,9 +278,10 @@ def main():
     # Every log read first, then the figures drawn by this process and forked copies of it (one per processor),
     # each kind of figure by one of them: the same bytes as one process drawing them all.
     status, work = 0, []
-    for folder in a.dirs:
+    for place, folder in enumerate(a.dirs):
         try:
-            found = jobs(folder, a.out or folder, a.zoom, (".png", ".pdf") if a.pdf else (".png",), say)
+            found = jobs(folder, {name: values for (at, name), values in fed.items() if at == place}, a.out or folder,
+                         a.zoom, (".png", ".pdf") if a.pdf else (".png",), say)
         except RunError as e:
             say(str(e))
             found = None

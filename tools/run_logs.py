@@ -1,9 +1,11 @@
 """The runs in folders written by `ehagp run` (DIR/log.csv) or `ehagp compare` (DIR/<controller>/log.csv), for the
-figure scripts: each run's log columns (read with numpy.loadtxt and usecols, only the columns drawn), its metrics.json,
-its log.schema.json and a label.
+figure scripts: each run's log columns (read with numpy.loadtxt and usecols, only the columns drawn, or taken from
+the column file ehagp hands a script it started before its runs: read_column_file), its metrics.json, its
+log.schema.json and a label.
 """
 import functools
 import json
+import os
 import pathlib
 
 import numpy as np
@@ -69,6 +71,52 @@ def read_columns(csv, columns):
     return {c: data[:, i] for i, c in enumerate(columns)}
 
 
+COLUMN_FILE = b"ehagp figure columns 1"  # the first line of a column file (apps/ehagp/figure_columns.hpp)
+
+
+def read_column_file(fd):
+    """The runs' values in the file fd that ehagp filled before telling the script to draw (apps/ehagp/
+    figure_columns.hpp: every log column but flags, a cell that is empty in log.csv as NaN): {(place of the DIR
+    argument, run name): (column names, rows x columns array)}. An empty file, or one whose head or size is not that
+    of such a file, gives {}: every log is then read from its CSV, as without the file."""
+    size = os.fstat(fd).st_size
+    data = bytearray()
+    while len(data) < size:
+        chunk = os.pread(fd, size - len(data), len(data))
+        if not chunk:
+            break
+        data += chunk
+    end = data.find(b"\n\n")
+    lines = data[:end].decode("ascii", "replace").split("\n") if end > 0 else []
+    if len(lines) < 2 or lines[0] != COLUMN_FILE.decode():
+        return {}
+    names = lines[1].split(",")
+    runs, at = {}, end + 2
+    try:
+        for line in lines[2:]:
+            place, rows, name = line.split(" ", 2)
+            count = int(rows) * len(names)
+            runs[(int(place), name)] = (names, np.frombuffer(data, np.float64, count, at).reshape(-1, len(names)))
+            at += 8 * count
+    except ValueError:  # a line that is not "DIR ROWS NAME", or values past the file's end
+        return {}
+    return runs if at == len(data) else {}
+
+
+def fed_columns(folder, fed, columns):
+    """name -> array for the columns of fed, (names, rows x columns) from read_column_file: what read_columns reads
+    from that run's log.csv, in the same layout (a rows x len(columns) array, one column a view of it)."""
+    names, table = fed
+    csv = pathlib.Path(folder) / "log.csv"
+    missing = [c for c in columns if c not in names]
+    if missing:
+        raise RunError(f"{csv}: no column {', '.join(missing)} (it has {', '.join(names)})")
+    if table.shape[0] == 0:
+        raise RunError(f"{csv}: no data rows after the header: the run wrote no tick (give a run that ran)")
+    data = table[:, [names.index(c) for c in columns]]
+    return {c: data[:, i] for i, c in enumerate(columns)}
+
+
 def read_metrics(path):
     """metrics.json as a dict ({} when there is none); RunError when it is not a JSON object of UTF-8 text."""
     path = pathlib.Path(path)
@@ -97,9 +145,10 @@ def readable(run):
     return t <= 0.8 * run["metrics"]["diverged_time_s"] if diverged(run) else np.ones_like(t, dtype=bool)
 
 
-def load_run(folder, columns, label=None):
+def load_run(folder, columns, label=None, fed=None):
     """The run in folder (log.csv, metrics.json, log.schema.json): a dict with folder, name (its controller), label,
-    log (the columns), fields (the log schema, name -> field, or None) and metrics."""
+    log (the columns), fields (the log schema, name -> field, or None) and metrics. fed: the run's values from
+    read_column_file, taken instead of reading log.csv."""
     folder = pathlib.Path(folder)
     csv = folder / "log.csv"
     metrics = read_metrics(folder / "metrics.json")
@@ -107,7 +156,7 @@ def load_run(folder, columns, label=None):
     label = label or kind_label(name)
     if metrics.get("diverged"):
         label += f"\n(diverged at t = {metrics['diverged_time_s']:.2f} s)"
-    log = read_columns(csv, columns)
+    log = read_columns(csv, columns) if fed is None else fed_columns(folder, fed, columns)
     try:
         fields = record_schema.log_fields(csv)
     except (UnicodeDecodeError, ValueError, KeyError, TypeError) as e:  # JSONDecodeError is a ValueError

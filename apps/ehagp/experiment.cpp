@@ -5,6 +5,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <sstream>
 #include <string_view>
 
@@ -62,7 +63,7 @@ std::vector<RolePath> compare_folder_files(const std::string& dir) {
 }
 
 Metrics run_to_dir(const Scenario& scenario, const std::string& dir, const std::atomic<bool>& stop,
-                   const std::vector<std::string>& overrides) {
+                   const std::vector<std::string>& overrides, std::vector<double>* values) {
   validate_for_simulation(scenario);  // before anything is created on disk
   if (dir.empty()) throw InputError("--out is empty: give the folder to write");
   write_run_inputs(dir, scenario);
@@ -70,7 +71,10 @@ Metrics run_to_dir(const Scenario& scenario, const std::string& dir, const std::
   // Rows stream to log.csv.partial as the run goes; a stopped or diverged run
   // keeps every finished tick, renamed to log.csv.
   LogCsvWriter log((fs::path(dir) / "log.csv").string());
-  Metrics metrics = stream_scenario(scenario, &log, &stop);
+  std::optional<ColumnKeeper> keeper;
+  std::optional<TickTee> both;
+  if (values != nullptr) both.emplace(log, keeper.emplace(*values));
+  Metrics metrics = stream_scenario(scenario, both ? static_cast<TickSink*>(&*both) : &log, &stop);
   log.commit();
   write_metrics_json((fs::path(dir) / "metrics.json").string(), metrics, run_provenance(overrides));
   return metrics;
@@ -78,7 +82,7 @@ Metrics run_to_dir(const Scenario& scenario, const std::string& dir, const std::
 
 CompareResult compare_to_dir(const Scenario& scenario, const std::string& dir, const std::atomic<bool>& stop,
                              Figures figures, std::ostream& log, const std::vector<std::string>& overrides,
-                             const std::vector<std::string>& controllers) {
+                             const std::vector<std::string>& controllers, FigureFeed feed) {
   validate_for_simulation(scenario);
   for (auto it = controllers.begin(); it != controllers.end(); ++it) {
     try {
@@ -104,12 +108,16 @@ CompareResult compare_to_dir(const Scenario& scenario, const std::string& dir, c
   }
   remove_stale_partials(dir);
   const std::unique_ptr<StartedFigureScript> script = start_figures({dir}, figures, stop);
+  if (script) feed = {script.get(), 0};
   CompareResult out;
   for (const std::string& name : chosen) {
     if (stop.load()) break;
     Scenario s = scenario;
     select_controller(s, name);
-    out.runs.push_back(run_to_dir(s, (fs::path(dir) / name).string(), stop, overrides));
+    RunColumns columns{feed.dir, name, {}};
+    const bool keep = feed.script != nullptr && feed.script->wants_columns();
+    out.runs.push_back(run_to_dir(s, (fs::path(dir) / name).string(), stop, overrides, keep ? &columns.values : nullptr));
+    if (keep) feed.script->keep_columns(std::move(columns));
   }
   if (script && !stop.load()) out.figures = draw_started_figures(*script, {dir}, log);
   return out;
@@ -120,7 +128,7 @@ std::unique_ptr<StartedFigureScript> start_figures(const std::vector<std::string
   if (formats == Figures::kNone) return nullptr;
   std::error_code ec;  // a folder that cannot be made is the runs' error to report
   for (const std::string& dir : dirs) fs::create_directories(dir, ec);
-  return std::make_unique<StartedFigureScript>("plot_figures.py", figure_args(dirs, formats), stop);
+  return std::make_unique<StartedFigureScript>("plot_figures.py", figure_args(dirs, formats), stop, true);
 }
 
 FigureResult draw_started_figures(StartedFigureScript& script, const std::vector<std::string>& dirs,

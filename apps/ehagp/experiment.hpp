@@ -23,12 +23,21 @@ std::vector<RolePath> compare_folder_files(const std::string& dir);
 
 // Runs the scenario and writes DIR/config.toml, log.schema.json, log.csv and
 // metrics.json (which lists the --set overrides the scenario was made with).
+// values non-null: also every row's values, as a figure script's column file holds them (figure_columns.hpp).
 Metrics run_to_dir(const Scenario& scenario, const std::string& dir, const std::atomic<bool>& stop,
-                   const std::vector<std::string>& overrides = {});
+                   const std::vector<std::string>& overrides = {}, std::vector<double>* values = nullptr);
 
 struct CompareResult {
   std::vector<Metrics> runs;
   FigureResult figures = FigureResult::kNotAsked;
+};
+
+// The started figure script a compare hands its runs' values to (StartedFigureScript::keep_columns), and the place of
+// its folder among the script's folders: reproduce's one script for two compares. A compare with figures of its own
+// feeds its own script.
+struct FigureFeed {
+  StartedFigureScript* script = nullptr;
+  std::size_t dir = 0;
 };
 
 // Runs the controllers (smc, smc-gp, smc-oracle, or only those named in
@@ -40,7 +49,7 @@ struct CompareResult {
 // controllers that is not a controller.
 CompareResult compare_to_dir(const Scenario& scenario, const std::string& dir, const std::atomic<bool>& stop,
                              Figures figures, std::ostream& log, const std::vector<std::string>& overrides = {},
-                             const std::vector<std::string>& controllers = {});
+                             const std::vector<std::string>& controllers = {}, FigureFeed feed = {});
 
 // "warning: " + envelope_warning (scenario/envelope_check.hpp) on log, when the reference
 // exceeds the actuator's envelope. Before a run starts.

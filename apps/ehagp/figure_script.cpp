@@ -1,6 +1,7 @@
 #include "figure_script.hpp"
 
 #include <fcntl.h>
+#include <sys/mman.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -68,7 +69,7 @@ FigureResult run_figure_script(const std::string& script, const std::vector<std:
 }
 
 StartedFigureScript::StartedFigureScript(const std::string& script, const std::vector<std::string>& args,
-                                         const std::atomic<bool>& stop)
+                                         const std::atomic<bool>& stop, bool columns)
     : argv_(script_argv(script, args, &skipped_)), stop_(stop) {
   if (argv_.empty()) return;
   int fds[2];
@@ -77,6 +78,15 @@ StartedFigureScript::StartedFigureScript(const std::string& script, const std::v
   wait_fd_ = fds[0];
   std::vector<std::string> argv = argv_;
   argv.insert(argv.end(), {"--wait-fd", std::to_string(wait_fd_)});
+  if (columns) {
+    columns_fd_ = ::memfd_create("ehagp-figure-columns", MFD_CLOEXEC);  // none: the script reads the CSVs
+    if (columns_fd_ >= 0 && ::fcntl(columns_fd_, F_SETFD, 0) == 0) {
+      argv.insert(argv.end(), {"--columns-fd", std::to_string(columns_fd_)});
+    } else if (columns_fd_ >= 0) {
+      ::close(columns_fd_);
+      columns_fd_ = -1;
+    }
+  }
   try {
     if (::fcntl(wait_fd_, F_SETFD, 0) != 0) throw std::system_error(errno, std::generic_category());
     waiter_ = std::thread([this, argv] { child_ = run_child(argv, stop_); });
@@ -93,6 +103,8 @@ void StartedFigureScript::end() {
   if (waiter_.joinable()) waiter_.join();
   if (wait_fd_ >= 0) ::close(wait_fd_);
   wait_fd_ = -1;
+  if (columns_fd_ >= 0) ::close(columns_fd_);
+  columns_fd_ = -1;
 }
 
 FigureResult StartedFigureScript::go(std::ostream& log, const std::string& tag, int* exit_code) {
@@ -101,6 +113,8 @@ FigureResult StartedFigureScript::go(std::ostream& log, const std::string& tag, 
     return FigureResult::kSkipped;
   }
   if (!waiter_.joinable()) return outcome(argv_, run_child(argv_, stop_), log, tag, exit_code);
+  if (columns_fd_ >= 0) write_column_file(columns_fd_, columns_);  // a failed write leaves it empty: the CSVs
+  columns_.clear();
   // ehagp holds the read end until end(): the write cannot meet a closed pipe, whenever the script ended.
   const char byte = '1';
   while (::write(go_fd_, &byte, 1) < 0 && errno == EINTR) {

@@ -8,9 +8,11 @@
 #include <ostream>
 #include <string>
 #include <thread>
+#include <utility>
 #include <vector>
 
 #include "child_process.hpp"
+#include "figure_columns.hpp"
 
 namespace ehagp::cli {
 
@@ -37,9 +39,12 @@ FigureResult run_figure_script(const std::string& script, const std::vector<std:
 // its end, exits drawing nothing and saying nothing; the destructor waits for that. The script runs under run_child
 // on a thread of its own, so a stop (Ctrl-C) is forwarded to it meanwhile as to any figure script. Without a pipe
 // or a thread (out of descriptors) go() runs the script then, as run_figure_script does.
+// With columns, the script also gets --columns-fd N, an anonymous file (figure_columns.hpp) that go() fills with the
+// runs given to keep_columns() before it writes the byte; without one (no memfd) the script reads the CSVs.
 class StartedFigureScript {
  public:
-  StartedFigureScript(const std::string& script, const std::vector<std::string>& args, const std::atomic<bool>& stop);
+  StartedFigureScript(const std::string& script, const std::vector<std::string>& args, const std::atomic<bool>& stop,
+                      bool columns = false);
   ~StartedFigureScript();
   StartedFigureScript(const StartedFigureScript&) = delete;
   StartedFigureScript& operator=(const StartedFigureScript&) = delete;
@@ -47,6 +52,10 @@ class StartedFigureScript {
   StartedFigureScript& operator=(StartedFigureScript&&) = delete;
 
   FigureResult go(std::ostream& log, const std::string& tag, int* exit_code = nullptr);
+
+  // Whether the script takes the runs' values from its column file; keep_columns() adds a run's for go() to write.
+  bool wants_columns() const noexcept { return columns_fd_ >= 0; }
+  void keep_columns(RunColumns run) { columns_.push_back(std::move(run)); }
 
  private:
   void end();  // the pipe's write end closed, the script waited for, the read end closed
@@ -56,6 +65,8 @@ class StartedFigureScript {
   const std::atomic<bool>& stop_;
   int go_fd_ = -1;    // the pipe's write end, ehagp's alone (close-on-exec)
   int wait_fd_ = -1;  // its read end, inherited by the script
+  int columns_fd_ = -1;  // the column file, inherited by the script
+  std::vector<RunColumns> columns_;
   ChildResult child_;
   std::thread waiter_;  // run_child of the script, started at construction
 };

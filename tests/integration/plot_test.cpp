@@ -176,6 +176,44 @@ TEST_F(EarlyFigureScript, IsToldOnceEveryRunIsWritten) {
   EXPECT_NE(r.err.find("figures: written to c"), std::string::npos) << r.err;
 }
 
+// Issue 25, round six: with the byte, the script's --columns-fd file holds every run's log values (all columns but
+// flags), exactly those of its log.csv read back (an empty cell as NaN), each run under its DIR argument's place and
+// its name. The stand-in reads the file by its documented layout (apps/ehagp/figure_columns.hpp) and each log.csv
+// with Python's csv module, and compares them value for value, the sign of a zero too.
+const char* const kColumnFileCheck =
+    "import array, csv, math\n"
+    "fd = int(a[a.index('--columns-fd') + 1])\n"
+    "data = os.pread(fd, os.fstat(fd).st_size, 0)\n"
+    "head, _, body = data.partition(b'\\n\\n')\n"
+    "lines = head.decode().split('\\n')\n"
+    "names, at, seen = lines[1].split(','), 0, [lines[0]]\n"
+    "for line in lines[2:]:\n"
+    "    place, rows, name = line.split(' ', 2)\n"
+    "    values = array.array('d', body[at:at + 8 * int(rows) * len(names)])\n"
+    "    at += 8 * int(rows) * len(names)\n"
+    "    with open(os.path.join(a[int(place)], name, 'log.csv'), newline='') as f:\n"
+    "        table = list(csv.reader(f))\n"
+    "    cells = [c for row in table[1:] for c in row[:len(names)]]\n"
+    "    same = table[0] == names + ['flags'] and len(cells) == len(values) and all(\n"
+    "        math.isnan(v) if c == '' else float(c) == v and math.copysign(1, float(c)) == math.copysign(1, v)\n"
+    "        for c, v in zip(cells, values))\n"
+    "    seen.append(f'{place} {name} {int(rows) == len(table) - 1 and same}')\n"
+    "open('script.txt', 'w').write(' / '.join(seen) + f' / whole file {at == len(body)}')\n";
+
+TEST_F(EarlyFigureScript, ItsColumnFileHoldsEveryRunsLogValues) {
+  const CliResult r = compare_with_script(kColumnFileCheck);
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(slurp(work_ / "script.txt"), "ehagp figure columns 1 / 0 smc True / 0 smc-gp True / whole file True");
+}
+
+TEST_F(EarlyFigureScript, ReproducesColumnFileHoldsBothScenariosRuns) {
+  const CliResult r = with_script({"reproduce", "--out", "r"}, kColumnFileCheck);
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(slurp(work_ / "script.txt"),
+            "ehagp figure columns 1 / 0 smc True / 0 smc-gp True / 0 smc-oracle True / 1 smc True / 1 smc-gp True / "
+            "1 smc-oracle True / whole file True");
+}
+
 // A run that fails after the script started: compare reports the run's error as without figures, and the script
 // reads the pipe's end (nothing to draw) and has ended by the time ehagp exits; ehagp says nothing of figures.
 TEST_F(EarlyFigureScript, AFailedRunEndsItWithoutAWordOfFigures) {
