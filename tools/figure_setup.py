@@ -328,13 +328,12 @@ def deal(jobs, count):
 
 @functools.cache
 def warm():
-    """Loads what the first drawing of a process loads (the font, the mathtext parser), once: forked copies then share
-    it instead of each loading its own, and a script started before its data (wait_for_go) loads it meanwhile."""
+    """Loads what the first drawing of a process loads (the fonts, the mathtext parser and its fonts), once: forked
+    copies then share it instead of each loading its own, and a script started before its data (wait_for_go) loads
+    it meanwhile. One text on an empty figure: an axes with a line and a legend took twice the CPU (0.07 against
+    0.04 s) and spared the figures after it nothing more (docs/benchmarks.md, round six)."""
     fig = figure(1.0, 1.0, left=0.2, right=0.1, bottom=0.2, top=0.1)
-    ax = fig.subplots()
-    ax.plot([0.0, 1.0], [0.0, 1.0], label=r"$\hat d$")
-    ax.set_ylabel(r"d (m/s$^3$)")
-    ax.legend()
+    fig.text(0.1, 0.5, r"d (m/s$^3$), $\hat d$")
     fig.canvas.draw()
 
 
