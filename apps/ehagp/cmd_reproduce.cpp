@@ -183,7 +183,8 @@ int reproduce(const ReproduceOptions& o) {
   for (const Scenario* s : {&literal, &tuned}) {
     warn_outside_envelope(*s, std::cerr);
     const std::size_t dir = s == &literal ? 0 : 1;
-    CompareResult r = compare_to_dir(*s, dirs[dir], stop, Figures::kNone, std::cerr, {}, paper_kinds(), {script.get(), dir});
+    CompareResult r =
+        compare_to_dir(*s, dirs[dir], stop, Figures::kNone, std::cerr, {}, paper_kinds(), {script.get(), dir});
     (s == &literal ? literal_runs : tuned_runs) = r.runs;
     all.insert(all.end(), r.runs.begin(), r.runs.end());
   }

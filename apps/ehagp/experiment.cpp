@@ -116,7 +116,8 @@ CompareResult compare_to_dir(const Scenario& scenario, const std::string& dir, c
     select_controller(s, name);
     RunColumns columns{feed.dir, name, {}};
     const bool keep = feed.script != nullptr && feed.script->wants_columns();
-    out.runs.push_back(run_to_dir(s, (fs::path(dir) / name).string(), stop, overrides, keep ? &columns.values : nullptr));
+    out.runs.push_back(
+        run_to_dir(s, (fs::path(dir) / name).string(), stop, overrides, keep ? &columns.values : nullptr));
     if (keep) feed.script->keep_columns(std::move(columns));
   }
   if (script && !stop.load()) out.figures = draw_started_figures(*script, {dir}, log);
