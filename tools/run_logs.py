@@ -5,6 +5,7 @@ log.schema.json and a label.
 """
 import functools
 import json
+import mmap
 import os
 import pathlib
 
@@ -80,12 +81,9 @@ def read_column_file(fd):
     argument, run name): (column names, rows x columns array)}. An empty file, or one whose head or size is not that
     of such a file, gives {}: every log is then read from its CSV, as without the file."""
     size = os.fstat(fd).st_size
-    data = bytearray()
-    while len(data) < size:
-        chunk = os.pread(fd, size - len(data), len(data))
-        if not chunk:
-            break
-        data += chunk
+    if size == 0:
+        return {}
+    data = mmap.mmap(fd, size, access=mmap.ACCESS_READ)  # the values are not copied: the arrays view these pages
     end = data.find(b"\n\n")
     lines = data[:end].decode("ascii", "replace").split("\n") if end > 0 else []
     if len(lines) < 2 or lines[0] != COLUMN_FILE.decode():

@@ -118,7 +118,7 @@ CompareResult compare_to_dir(const Scenario& scenario, const std::string& dir, c
     const bool keep = feed.script != nullptr && feed.script->wants_columns();
     out.runs.push_back(
         run_to_dir(s, (fs::path(dir) / name).string(), stop, overrides, keep ? &columns.values : nullptr));
-    if (keep) feed.script->keep_columns(std::move(columns));
+    if (keep && !columns.values.empty()) feed.script->keep_columns(std::move(columns));  // none: its log.csv
   }
   if (script && !stop.load()) out.figures = draw_started_figures(*script, {dir}, log);
   return out;

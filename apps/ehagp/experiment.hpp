@@ -23,7 +23,8 @@ std::vector<RolePath> compare_folder_files(const std::string& dir);
 
 // Runs the scenario and writes DIR/config.toml, log.schema.json, log.csv and
 // metrics.json (which lists the --set overrides the scenario was made with).
-// values non-null: also every row's values, as a figure script's column file holds them (figure_columns.hpp).
+// values non-null: also every row's values, as a figure script's column file holds them (figure_columns.hpp; none
+// for a run longer than kMaxKeptValues).
 Metrics run_to_dir(const Scenario& scenario, const std::string& dir, const std::atomic<bool>& stop,
                    const std::vector<std::string>& overrides = {}, std::vector<double>* values = nullptr);
 

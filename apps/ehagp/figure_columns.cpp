@@ -28,6 +28,12 @@ bool pwrite_all(int fd, const char* data, std::size_t size, off_t offset) {
 }  // namespace
 
 void ColumnKeeper::on_tick(const TickRecord& row) {
+  if (full_) return;
+  if (values_.size() + kLogValueColumns > kMaxKeptValues) {
+    full_ = true;
+    std::vector<double>().swap(values_);
+    return;
+  }
   for (const double v : log_row_values(row)) {
     values_.push_back(std::isfinite(v) ? v : std::numeric_limits<double>::quiet_NaN());
   }

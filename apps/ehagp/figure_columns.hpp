@@ -22,7 +22,12 @@ struct RunColumns {
   std::vector<double> values;
 };
 
-// Appends every row's values to *values (NaN for a value that is not finite).
+// The most values a run keeps for the script: 2^21 (16 MB, 104 857 rows: a 90 s run at 1 kHz). A longer run keeps
+// none, and the script reads its log.csv: memory stays bounded whatever the duration.
+inline constexpr std::size_t kMaxKeptValues = std::size_t{1} << 21;
+
+// Appends every row's values to *values (NaN for a value that is not finite); past kMaxKeptValues it empties
+// *values, releases its memory and keeps nothing more.
 class ColumnKeeper final : public TickSink {
  public:
   explicit ColumnKeeper(std::vector<double>& values) : values_(values) {}
@@ -30,6 +35,7 @@ class ColumnKeeper final : public TickSink {
 
  private:
   std::vector<double>& values_;
+  bool full_ = false;
 };
 
 // The file's text head: "ehagp figure columns 1", the value columns' names (comma-separated), one line

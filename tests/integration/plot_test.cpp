@@ -206,6 +206,22 @@ TEST_F(EarlyFigureScript, ItsColumnFileHoldsEveryRunsLogValues) {
   EXPECT_EQ(slurp(work_ / "script.txt"), "ehagp figure columns 1 / 0 smc True / 0 smc-gp True / whole file True");
 }
 
+// A run of more than 2^21 values (figure_columns.hpp, kMaxKeptValues: 104 857 rows of 20) is not kept: its log.csv
+// is read instead, and ehagp's memory stays bounded. 104 s at 1 kHz is 104 001 rows, 105 s 105 001.
+TEST_F(EarlyFigureScript, ARunTooLongForTheColumnFileIsLeftToItsCsv) {
+  for (const char* seconds : {"104", "105"}) {
+    const CliResult r = with_script({"compare", "--scenario", "cobem2019-1khz-noisy", "--set",
+                                     std::string("simulation.duration_s=") + seconds, "--controllers", "smc,p-ff",
+                                     "--out", "c"},
+                                    kColumnFileCheck);
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_EQ(slurp(work_ / "script.txt"), std::string(seconds) == "104"
+                                               ? "ehagp figure columns 1 / 0 smc True / 0 p-ff True / whole file True"
+                                               : "ehagp figure columns 1 / whole file True")
+        << seconds;
+  }
+}
+
 TEST_F(EarlyFigureScript, ReproducesColumnFileHoldsBothScenariosRuns) {
   const CliResult r = with_script({"reproduce", "--out", "r"}, kColumnFileCheck);
   ASSERT_EQ(r.code, 0) << r.err;
