@@ -207,18 +207,24 @@ TEST_F(EarlyFigureScript, ItsColumnFileHoldsEveryRunsLogValues) {
 }
 
 // A run of more than 2^21 values (figure_columns.hpp, kMaxKeptValues: 104 857 rows of 20) is not kept: its log.csv
-// is read instead, and ehagp's memory stays bounded. 104 s at 1 kHz is 104 001 rows, 105 s 105 001.
+// is read instead, and ehagp's memory stays bounded. 104 s at 1 kHz is 104 001 rows, 105 s 105 001. The stand-in
+// reports the file's run lines and whether its size is theirs (the values: the test above).
 TEST_F(EarlyFigureScript, ARunTooLongForTheColumnFileIsLeftToItsCsv) {
+  const std::string head =
+      "fd = int(a[a.index('--columns-fd') + 1])\n"
+      "data = os.pread(fd, os.fstat(fd).st_size, 0)\n"
+      "head, _, body = data.partition(b'\\n\\n')\n"
+      "lines = head.decode().split('\\n')\n"
+      "size = sum(8 * int(l.split(' ')[1]) * len(lines[1].split(',')) for l in lines[2:])\n"
+      "open('script.txt', 'w').write(' / '.join(lines[2:] + [str(size == len(body))]))\n";
   for (const char* seconds : {"104", "105"}) {
     const CliResult r = with_script({"compare", "--scenario", "cobem2019-1khz-noisy", "--set",
                                      std::string("simulation.duration_s=") + seconds, "--controllers", "smc,p-ff",
                                      "--out", "c"},
-                                    kColumnFileCheck);
+                                    head);
     ASSERT_EQ(r.code, 0) << r.err;
-    EXPECT_EQ(slurp(work_ / "script.txt"), std::string(seconds) == "104"
-                                               ? "ehagp figure columns 1 / 0 smc True / 0 p-ff True / whole file True"
-                                               : "ehagp figure columns 1 / whole file True")
-        << seconds;
+    const bool kept = std::string(seconds) == "104";
+    EXPECT_EQ(slurp(work_ / "script.txt"), kept ? "0 104001 smc / 0 104001 p-ff / True" : "True") << seconds;
   }
 }
 
