@@ -56,6 +56,15 @@ void SmcParams::validate() const {
   require_positive("controller.conformal_step", conformal_step);
   require_positive("controller.label_gain", label_gain);
   require_non_negative("controller.label_observer_bandwidth_rad_s", label_observer_bandwidth_rad_s);
+  if (!(gain_floor > 0.0 && gain_floor <= 1.0)) {
+    const std::string value = shortest_double(gain_floor);
+    throw FieldError("controller.gain_floor", value, "in (0, 1]",
+                     "controller.gain_floor = " + value + " is not allowed: it is the smallest share of lambda and "
+                     "sliding_bandwidth_rad_s the law runs at, in (0, 1] (1: fixed gains)");
+  }
+  require_positive("controller.full_gain_error_m", full_gain_error_m);
+  require_positive("controller.gain_attack_s", gain_attack_s);
+  require_positive("controller.gain_release_s", gain_release_s);
 }
 
 void ControllerParams::validate() const {
@@ -158,6 +167,8 @@ SmcController::SmcController(const ControllerParams& params, const TrajectoryPar
       feature_map_(params.gp.features, params.gp.feature_scales),
       conformal_(params.smc.coverage, params.smc.conformal_step,
                  uniform_bound_scale(static_cast<double>(params.gp.window), 1.0 - params.smc.coverage)),
+      gain_schedule_(params.smc.gain_floor, params.smc.full_gain_error_m, params.smc.gain_attack_s,
+                     params.smc.gain_release_s),
       alignment_(feature_map_.dim(), params.gp.label_lead_ticks, params.gp.subsample) {
   params_.validate();
   if (!controller_kind(params_.kind).sliding_mode) {
@@ -235,6 +246,7 @@ void SmcController::reset() noexcept {
   reference_.reset();
   u_prev_ = f_hat_prev_ = xddot_prev_ = d_hat_prev_ = sigma_prev_ = feedback_prev_ = 0.0;
   conformal_.reset();
+  gain_schedule_.reset();
   alignment_.reset();
 }
 
@@ -321,9 +333,11 @@ std::array<double, 3> SmcController::label_errors(const ReferenceSample& ref) co
 
 double SmcController::feedback_of(const std::array<double, 3>& e, double kappa, double phi) const noexcept {
   const SmcParams& p = params_.smc;
-  const double s = e[2] + 2.0 * p.lambda * e[1] + p.lambda * p.lambda * e[0];  // eq. (10)
-  const double linear = p.boundary_layer == BoundaryLayer::kLinear ? p.sliding_bandwidth_rad_s * s : 0.0;
-  return 2.0 * p.lambda * e[2] + p.lambda * p.lambda * e[1] + kappa * sat(s / phi) + linear;
+  const double lambda = p.lambda * gain_schedule_.scale();  // the scheduled gains of this tick
+  const double s = e[2] + 2.0 * lambda * e[1] + lambda * lambda * e[0];  // eq. (10)
+  const double linear =
+      p.boundary_layer == BoundaryLayer::kLinear ? p.sliding_bandwidth_rad_s * gain_schedule_.scale() * s : 0.0;
+  return 2.0 * lambda * e[2] + lambda * lambda * e[1] + kappa * sat(s / phi) + linear;
 }
 
 ControlOutput SmcController::step(const TickInput& in) noexcept {
@@ -355,7 +369,10 @@ ControlOutput SmcController::step(const TickInput& in) noexcept {
   const double e = out.x_hat[0] - out.ref.position;
   const double e_dot = out.x_hat[1] - out.ref.velocity;
   const double e_ddot = out.x_hat[2] - out.ref.acceleration;
-  diag.s = e_ddot + 2.0 * p.lambda * e_dot + p.lambda * p.lambda * e;  // eq. (10)
+  // lambda and omega_s of this tick (controller.gain_floor < 1: scheduled on the error; otherwise as given).
+  const double g = gain_schedule_.update(e, dt);
+  const double lambda = p.lambda * g;
+  diag.s = e_ddot + 2.0 * lambda * e_dot + lambda * lambda * e;  // eq. (10)
   const ReferenceSample ff_ref = feedforward_ ? ahead(out.ref, p.feedforward_lead_ticks * clock_.period_s()) : out.ref;
   const double fh = f_hat(out.x_hat, ff_ref);
   const ModelFeedforward::Gains gains = feedforward_ ? feedforward_->gains(ff_ref) : ModelFeedforward::Gains{};
@@ -400,16 +417,17 @@ ControlOutput SmcController::step(const TickInput& in) noexcept {
     const double delta = std::abs(diag.d_hat) + 2.0 * diag.sigma_d;  // line 11 (Consideration 2)
     diag.kappa = p.eta + std::abs(diag.d_hat) + delta;                 // line 12
   }
+  diag.bound = diag.kappa - p.eta;
   switch (p.boundary_layer) {
     case BoundaryLayer::kFixed: diag.phi = p.phi; break;
     case BoundaryLayer::kSampled: diag.phi = std::max(p.phi, diag.kappa * clock_.period_s()); break;
-    case BoundaryLayer::kBandwidth: diag.phi = std::max(p.phi, diag.kappa * layer_time_s_); break;
+    case BoundaryLayer::kBandwidth: diag.phi = std::max(p.phi, diag.kappa * layer_time_s_ / g); break;
     case BoundaryLayer::kLinear: diag.phi = p.phi; break;
   }
-  const double linear = p.boundary_layer == BoundaryLayer::kLinear ? p.sliding_bandwidth_rad_s * diag.s : 0.0;
+  const double linear = p.boundary_layer == BoundaryLayer::kLinear ? p.sliding_bandwidth_rad_s * g * diag.s : 0.0;
 
   // Line 13, eq. (12).
-  const double w = -fh - diag.d_hat + out.ref.jerk - 2.0 * p.lambda * e_ddot - p.lambda * p.lambda * e_dot -
+  const double w = -fh - diag.d_hat + out.ref.jerk - 2.0 * lambda * e_ddot - lambda * lambda * e_dot -
                    diag.kappa * sat(diag.s / diag.phi) - linear;  // in the printed order: reproduce stays bit for bit
   // The feedback part of w, for the feedback-error label: on the label's own observer's errors if it has one.
   const std::array<double, 3> label_e = label_differentiator_ ? label_errors(out.ref) : std::array{e, e_dot, e_ddot};

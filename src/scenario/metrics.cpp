@@ -64,14 +64,14 @@ void MetricsAccumulator::on_tick(const TickRecord& r) {
   if (r.t >= second_half_from_s_ && std::isfinite(smc.kappa)) {
     sum_kappa_steady_ += smc.kappa;
     ++steady_kappa_;
-    const double residual = smc.label - prev_d_hat_;  // what the previous tick's kappa had to bound
-    if (std::isfinite(residual) && std::isfinite(prev_kappa_)) {
-      if (std::abs(residual) <= prev_kappa_) ++kappa_covered_;
+    const double residual = smc.label - prev_d_hat_;  // what the previous tick's bound had to cover
+    if (std::isfinite(residual) && std::isfinite(prev_bound_)) {
+      if (std::abs(residual) <= prev_bound_) ++kappa_covered_;
       ++judged_;
     }
   }
   prev_d_hat_ = smc.d_hat;
-  prev_kappa_ = smc.kappa;
+  prev_bound_ = smc.bound;
   prev_t_ = r.t;
   prev_u_ = u;
   ++rows_;

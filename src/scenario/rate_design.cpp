@@ -58,6 +58,11 @@ double predicted_noise_tv_V_per_s(double bandwidth_rad_s, double period_s, doubl
   return sensor_std_m * std::sqrt(sum_sq) * std::sqrt(2.0 / std::numbers::pi) / period_s;
 }
 
+double sensor_noise_std_m(const SensorParams& sensor) noexcept {
+  const double q = sensor.quantization_m;
+  return std::sqrt(q * q / 12.0 + sensor.noise_std_m * sensor.noise_std_m);
+}
+
 RateDesign design_for_rate(const ControllerParams& controller, double control_rate_hz, const SensorParams& sensor) {
   require_positive("control rate", control_rate_hz);
   sensor.validate();
@@ -65,8 +70,7 @@ RateDesign design_for_rate(const ControllerParams& controller, double control_ra
   d.control_rate_hz = control_rate_hz;
   d.sim_rate_hz = kSimRatePerControlRate * control_rate_hz;
   d.omega_h_rad_s = std::sqrt(derived_quantities(controller.nominal).a.a1);
-  const double q = sensor.quantization_m;
-  d.sensor_std_m = std::sqrt(q * q / 12.0 + sensor.noise_std_m * sensor.noise_std_m);
+  d.sensor_std_m = sensor_noise_std_m(sensor);
   const double tc = 1.0 / control_rate_hz;
   const double b_hat = input_gain(controller);
   const auto tv = [&](double w) {
@@ -128,6 +132,10 @@ Scenario envelope_scenario(const Scenario& base, const std::string& name, double
   c.differentiator.high_gain_bandwidth_rad_s = r * kEnvelopeObserverPerOmegaH * omega_h;
   c.smc.sliding_bandwidth_rad_s = kEnvelopeSlidingPerOmegaH * omega_h;
   c.smc.label_observer_bandwidth_rad_s = kEnvelopeLabelObserverPerOmegaH * omega_h;
+  if (sensor_noise_std_m(sensor) > 0.0) {  // a noiseless sensor leaves nothing for the schedule to keep out
+    c.smc.gain_floor = kEnvelopeGainFloor;
+    c.smc.full_gain_error_m = sensor_noise_std_m(sensor);
+  }
   // kappa = eta + beta sigma, beta calibrated to 95 % on the observed residual; phi small so that the
   // layer is kappa / omega_s at every kappa (the sliding gain stays omega_s when kappa is small).
   c.smc.gain_rule = GainRule::kConformal;

@@ -28,6 +28,7 @@ struct Case {
   const char* basis = "none";  // gp.basis
   bool residual_gp = true;     // gp.basis_residual_gp
   double label_observer = 0.0;  // controller.label_observer_bandwidth_rad_s (> 0: the high-gain differentiator)
+  double gain_floor = 1.0;      // controller.gain_floor (< 1: the gains scheduled on the error)
 };
 
 void PrintTo(const Case& c, std::ostream* os) { *os << c.name; }
@@ -59,6 +60,7 @@ TEST_P(ControllerAllocation, StepAllocatesNothing) {
     p.differentiator.kind = DifferentiatorKind::kHighGain;
     p.smc.label_observer_bandwidth_rad_s = c.label_observer;
   }
+  p.smc.gain_floor = c.gain_floor;
   SimulatedController ctrl(p, TrajectoryParams{}, 0.01, EhaParams{});
 
   double checksum = 0.0;
@@ -91,7 +93,8 @@ INSTANTIATE_TEST_SUITE_P(
                       Case{"envelope_oracle", "smc-oracle", "estimate-difference", "fifo", {"s"}, true},
                       Case{"envelope_valve_basis", "smc-gp", "feedback-error", "fifo", {"s"}, true, "valve"},
                       Case{"envelope_valve_basis_alone", "smc-gp", "feedback-error", "fifo", {"s"}, true, "valve", false},
-                      Case{"envelope_label_observer", "smc-gp", "feedback-error", "fifo", {"s"}, true, "valve", true, 150.0}),
+                      Case{"envelope_label_observer", "smc-gp", "feedback-error", "fifo", {"s"}, true, "valve", true, 150.0},
+                      Case{"envelope_gain_schedule", "smc-gp", "feedback-error", "fifo", {"s"}, true, "valve", true, 150.0, 0.3}),
     [](const auto& param_info) { return std::string(param_info.param.name); });
 
 // The rig's path: a streamed reference, late and missed samples, and a warm start.

@@ -18,6 +18,7 @@
 #include "ehagp/plant/eha_params.hpp"
 #include "ehagp/scenario/run_scenario.hpp"
 #include "ehagp/scenario/scenario.hpp"
+#include "support/expect_refused.hpp"
 #include "support/mismatched_plant.hpp"
 
 namespace ehagp {
@@ -191,15 +192,7 @@ TEST(LearningLabel, ReferenceResidualConvergesOnDstarWhereTheFeedbackErrorDoesNo
 }
 
 // validate() names the field, and the message says what would be allowed.
-void expect_refused(const ControllerParams& p, const std::string& field, const std::string& mentioned) {
-  try {
-    p.validate();
-    FAIL() << field << " accepted";
-  } catch (const FieldError& e) {
-    EXPECT_EQ(e.field(), field);
-    EXPECT_NE(std::string(e.what()).find(mentioned), std::string::npos) << e.what();
-  }
-}
+using test::expect_refused;
 
 TEST(LearningLabel, GainAndModelAreValidated) {
   ControllerParams p = learning_params(LabelSource::kFeedbackError, 0.0);

@@ -115,6 +115,22 @@ TEST(EnvelopeScenario, TheLabelsObserverLetsThe500HzLawLearnAt10Hz) {
   EXPECT_GT(late.steady_rms_m, 0.1 * amplitude) << "the feedback's observer for the label: " << late.steady_rms_m << " m";
 }
 
+// Where the model tracks within the sensor's noise, the loop's gain on that noise sets the error: the gains
+// scheduled on the error (controller.gain_floor = 0.3) halve it on the nominal plant (0.39 -> 0.14 um at
+// 0.3 Hz, session 10), and return in full where the model is wrong and the reference fast (the mismatched
+// plant at 3 Hz: within 1.1x of the fixed gains).
+TEST(EnvelopeScenario, TheErrorScheduledGainsHalveTheNoiseFloor) {
+  const Result scheduled = run("cobem2019-1khz-envelope", "smc-gp", cosine(0.3, 0.1));
+  const Result fixed = run("cobem2019-1khz-envelope", "smc-gp", join(cosine(0.3, 0.1), {"controller.gain_floor=1"}));
+  ASSERT_FALSE(scheduled.diverged);
+  EXPECT_LT(scheduled.steady_rms_m, 0.5 * fixed.steady_rms_m) << "fixed gains " << fixed.steady_rms_m << " m";
+  const Result fast = run("cobem2019-1khz-envelope", "smc-gp", join(cosine(3.0, 0.1), kMismatch));
+  const Result fast_fixed =
+      run("cobem2019-1khz-envelope", "smc-gp", join(join(cosine(3.0, 0.1), kMismatch), {"controller.gain_floor=1"}));
+  ASSERT_FALSE(fast.diverged);
+  EXPECT_LT(fast.steady_rms_m, 1.1 * fast_fixed.steady_rms_m) << "fixed gains " << fast_fixed.steady_rms_m << " m";
+}
+
 TEST(EnvelopeScenario, TracksTheNominalPlantWithinTwoPercent) {
   for (double f : {0.03, 0.3, 1.0}) {
     const double amplitude = 0.1 * 19.8e-3 / (2.0 * std::numbers::pi * f);

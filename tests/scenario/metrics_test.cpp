@@ -20,6 +20,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
+constexpr double kEta = 0.5;  // the law's eta: the bound its kappa carries is kappa - eta
+
 TickRecord tick(double t, double x, double xd, double u, double d_hat, double d_true, double sigma_d, double kappa) {
   TickRecord r;
   r.t = t;
@@ -29,6 +31,7 @@ TickRecord tick(double t, double x, double xd, double u, double d_hat, double d_
   r.control.smc.d_hat = d_hat;
   r.control.smc.sigma_d = sigma_d;
   r.control.smc.kappa = kappa;
+  r.control.smc.bound = kappa - kEta;
   r.d_true = d_true;
   return r;
 }
@@ -87,10 +90,10 @@ TEST(ComputeMetrics, HandBuiltRecord) {
   EXPECT_EQ(m.two_sigma_coverage, 0.8);
   EXPECT_EQ(m.max_kappa, 5.0);
   // The second half is t >= 4 (half the last tick's time): mean kappa (2 + 3 + 4) / 3 = 3. Its residuals
-  // label_k - d_hat_(k-1) against kappa_(k-1): t = 4: 3.5 - 1 = 2.5 <= 5 yes; t = 6: 2.8 - 0 = 2.8 <= 2 no;
-  // t = 8: |0 - 3| = 3 <= 3 yes (inclusive) -> 2 / 3.
+  // label_k - d_hat_(k-1) against the bound (kappa - eta)_(k-1), eta = 0.5: t = 4: 3.5 - 1 = 2.5 <= 4.5 yes;
+  // t = 6: 2.8 - 0 = 2.8 <= 1.5 no; t = 8: |0 - 3| = 3 <= 2.5 no (it would be <= kappa = 3) -> 1 / 3.
   EXPECT_EQ(m.steady_mean_kappa, 3.0);
-  EXPECT_EQ(m.kappa_coverage, 2.0 / 3.0);
+  EXPECT_EQ(m.kappa_coverage, 1.0 / 3.0);
   EXPECT_EQ(m.sqrt_clamps, 7U);
   EXPECT_EQ(m.gp_repairs, 2U);
   EXPECT_EQ(m.saturations, 3U);

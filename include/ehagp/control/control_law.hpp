@@ -65,6 +65,7 @@ struct SmcDiagnostics {
   double d_hat = kNoDiagnostic;    // compensator mean, m/s^3
   double sigma_d = kNoDiagnostic;  // compensator std, m/s^3
   double kappa = kNoDiagnostic;    // Algorithm 1 line 12, m/s^3
+  double bound = kNoDiagnostic;    // kappa - eta: the bound on |d - d_hat| kappa carries (beta sigma, gain_rule = conformal)
   double phi = kNoDiagnostic;      // boundary layer used this tick, m/s^2
   double label = kNoDiagnostic;    // d observed for the previous tick (line 16), m/s^3
 };

@@ -23,6 +23,7 @@
 #include <vector>
 
 #include "ehagp/control/calibrated_gain.hpp"
+#include "ehagp/control/error_gain_schedule.hpp"
 #include "ehagp/control/compensator.hpp"
 #include "ehagp/control/control_law.hpp"
 #include "ehagp/control/controller_kinds.hpp"
@@ -113,6 +114,7 @@ class SmcController final : public Controller {
   std::optional<ValveBasis> valve_basis_;        // gp.basis = valve
   std::optional<ModelFeedforward> feedforward_;  // controller.feedforward = model-inverse
   ConformalGain conformal_;                      // controller.gain_rule = conformal
+  ErrorGainSchedule gain_schedule_;              // controller.gain_floor < 1
 
   // What the previous tick left for this one (the pair completed by this sample).
   double u_prev_ = 0.0;

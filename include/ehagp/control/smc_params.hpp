@@ -50,6 +50,13 @@ struct SmcParams {
   // 3 atan(omega / omega_o), past 90 degrees where the reference's frequency nears omega_o, and a label that
   // late makes the learning integrate the wrong sign (docs/envelope.md, session 9).
   double label_observer_bandwidth_rad_s = 0.0;
+  // The gains scheduled on the tracking error (error_gain_schedule.hpp): lambda and omega_s times g_k in
+  // [gain_floor, 1], g_k = 1 once the low-passed error's peak reaches full_gain_error_m. gain_floor in (0, 1]
+  // (1: fixed gains, the paper); the rest > 0.
+  double gain_floor = 1.0;
+  double full_gain_error_m = 1.0e-6;  // e_full, m: the sensor's noise std is the natural scale
+  double gain_attack_s = 0.03;        // tau_a, s: the error's low-pass (averages the sensor's noise out)
+  double gain_release_s = 1.0;        // tau_r, s: how long the full gains hold after the error falls
 
   // Throws std::invalid_argument naming the field, its value and what is allowed.
   void validate() const;

@@ -37,7 +37,7 @@ struct Metrics {
   double two_sigma_coverage = 0.0;     // share of ticks with |d_true - d_hat| <= 2 sigma_d
   double max_kappa = 0.0;              // m/s^3
   double steady_mean_kappa = 0.0;      // mean kappa_k over the second half, m/s^3
-  double kappa_coverage = 0.0;         // second half: share of ticks with |label_k - d_hat_(k-1)| <= kappa_(k-1)
+  double kappa_coverage = 0.0;         // second half: share of ticks with |label_k - d_hat_(k-1)| <= (kappa - eta)_(k-1)
   double reference_envelope_ratio = 0.0;  // the reference's demand over the envelope (envelope_check.hpp)
   std::uint64_t sqrt_clamps = 0;
   std::uint64_t gp_repairs = 0;
@@ -110,8 +110,9 @@ void visit_metrics(M& m, Visitor&& v) {
     m.steady_mean_kappa);
   v(FieldSpec{.name = "kappa_coverage", .unit = "1",
               .doc = "over the second half, the share of ticks whose observed residual |label_k - d_hat_(k-1)| the "
-                     "previous tick's switching gain kappa_(k-1) bounded (eta included: the sliding condition's "
-                     "margin, what gain_rule = conformal calibrates; docs/envelope.md); null for a law without one",
+                     "previous tick's bound kappa_(k-1) - eta covered (beta sigma under gain_rule = conformal, what it "
+                     "calibrates; eta, the sliding condition's margin, left out; docs/envelope.md); null for a law "
+                     "without one",
               .label = "kappa coverage"},
     m.kappa_coverage);
   v(FieldSpec{.name = "reference_envelope_ratio", .unit = "1",
@@ -175,7 +176,7 @@ class MetricsAccumulator final : public TickSink {
   std::uint64_t judged_ = 0;         // second-half rows with a label and a previous kappa
   std::uint64_t kappa_covered_ = 0;  // of those, |label - previous d_hat| <= previous kappa
   double sum_kappa_steady_ = 0.0;
-  double prev_d_hat_ = std::numeric_limits<double>::quiet_NaN(), prev_kappa_ = std::numeric_limits<double>::quiet_NaN();
+  double prev_d_hat_ = std::numeric_limits<double>::quiet_NaN(), prev_bound_ = std::numeric_limits<double>::quiet_NaN();
   double sum_e2_ = 0.0, sum_e2_late_ = 0.0, sum_e2_steady_ = 0.0, sum_u2_ = 0.0, sum_dd2_ = 0.0;
   double max_abs_e_ = 0.0, max_abs_u_ = 0.0, max_kappa_ = 0.0;
   double itae_ = 0.0, total_variation_u_ = 0.0;

@@ -104,6 +104,15 @@ inline constexpr double kEnvelopeMinimumLayer = 0.01;
 inline constexpr double kEnvelopeBasisNoiseStd = 1000.0;
 inline constexpr double kEnvelopeBasisPriorStd = 0.3;
 inline constexpr double kEnvelopeBasisDrift = 0.01;
+// The gains scheduled on the error (controller.gain_floor, error_gain_schedule.hpp): down to 0.3 x lambda and omega_s
+// where the error stays within the sensor's noise std (full_gain_error_m = sqrt(q^2/12 + sigma^2)), the full gains
+// past it. Measured at 1 kHz (docs/envelope.md, session 10): the nominal plant's error 0.38-0.41 -> 0.14-0.20 um
+// (the noise through the loop), the mismatched plant's fast cosines within 1.15x; floors 0.25-0.5 and e_full
+// 0.3-3 um tried.
+inline constexpr double kEnvelopeGainFloor = 0.3;
+
+// The std of the sensor's noise, sqrt(q^2/12 + sigma^2), m: quantization and white noise.
+double sensor_noise_std_m(const SensorParams& sensor) noexcept;
 
 // rate_aware_scenario(base, ...) with the envelope design above, named `name`.
 Scenario envelope_scenario(const Scenario& base, const std::string& name, double control_rate_hz,

@@ -127,6 +127,14 @@ void visit_scenario_fields(Scenario& s, Visitor&& v) {
   v("controller", "label_observer_bandwidth_rad_s", smc.label_observer_bandwidth_rad_s,
     "the feedback-error labels' feedback from a second high-gain observer of this bandwidth, rad/s, >= 0 (0: from the "
     "feedback's own estimates; > 0 needs differentiator.kind = high-gain)");
+  v("controller", "gain_floor", smc.gain_floor,
+    "g_min: lambda and sliding_bandwidth_rad_s scheduled in [g_min, 1] x their values on the low-passed tracking "
+    "error's peak, in (0, 1] (1: fixed gains, the paper)");
+  v("controller", "full_gain_error_m", smc.full_gain_error_m,
+    "e_full: the low-passed error's peak at which the full gains apply, m, > 0 (gain_floor < 1)");
+  v("controller", "gain_attack_s", smc.gain_attack_s, "tau_a: the error's low-pass, s, > 0 (gain_floor < 1)");
+  v("controller", "gain_release_s", smc.gain_release_s,
+    "tau_r: the peak's release, how long full gains hold, s, > 0 (gain_floor < 1)");
   v("controller", "oracle_learns", c.oracle_learns,
     "smc-oracle: false: d_hat = the true residual | true: plus the window GP learning what the truth leaves in the label");
   v("controller", "nominal_model", c.nominal_model,
