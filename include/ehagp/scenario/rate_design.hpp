@@ -100,8 +100,10 @@ inline constexpr double kEnvelopeFeedforwardLeadTicks = 0.5;
 inline constexpr double kEnvelopeMinimumLayer = 0.01;
 // The basis regression (docs/envelope.md): sigma_n, m/s^3 (its gain per pair h'Ph / (h'Ph + sigma_n^2)); the
 // prior std of the relative gain errors (0.3: a valve 30 % off is one sigma, the +-20 % of the Monte Carlo set
-// well inside); a slow random walk per sqrt(s), which lets beta follow a plant that drifts.
-inline constexpr double kEnvelopeBasisNoiseStd = 1000.0;
+// well inside); a slow random walk per sqrt(s), which lets beta follow a plant that drifts. sigma_n = 500 since
+// the scheduled gains (session 10: the quieter label lets the basis learn faster; at 1 kHz 10 of 14 mismatched
+// points >= 3x against 9 with 1000, 300 gives 10 too with the Monte Carlo's 10 Hz p95 at 18 % of A, 500 at 14 %).
+inline constexpr double kEnvelopeBasisNoiseStd = 500.0;
 inline constexpr double kEnvelopeBasisPriorStd = 0.3;
 inline constexpr double kEnvelopeBasisDrift = 0.01;
 // The gains scheduled on the error (controller.gain_floor, error_gain_schedule.hpp): down to 0.3 x lambda and omega_s
