@@ -132,9 +132,10 @@ Scenario envelope_scenario(const Scenario& base, const std::string& name, double
   c.differentiator.high_gain_bandwidth_rad_s = r * kEnvelopeObserverPerOmegaH * omega_h;
   c.smc.sliding_bandwidth_rad_s = kEnvelopeSlidingPerOmegaH * omega_h;
   c.smc.label_observer_bandwidth_rad_s = kEnvelopeLabelObserverPerOmegaH * omega_h;
-  if (sensor_noise_std_m(sensor) > 0.0) {  // a noiseless sensor leaves nothing for the schedule to keep out
+  const double sensor_std = sensor_noise_std_m(sensor);
+  if (sensor_std > 0.0) {  // a noiseless sensor leaves nothing for the schedule to keep out
     c.smc.gain_floor = kEnvelopeGainFloor;
-    c.smc.full_gain_error_m = sensor_noise_std_m(sensor);
+    c.smc.full_gain_error_m = sensor_std;
   }
   // kappa = eta + beta sigma, beta calibrated to 95 % on the observed residual; phi small so that the
   // layer is kappa / omega_s at every kappa (the sliding gain stays omega_s when kappa is small).
