@@ -331,12 +331,11 @@ std::array<double, 3> SmcController::label_errors(const ReferenceSample& ref) co
   return e;
 }
 
-double SmcController::feedback_of(const std::array<double, 3>& e, double kappa, double phi) const noexcept {
+double SmcController::feedback_of(const std::array<double, 3>& e, double kappa, double phi, double g) const noexcept {
   const SmcParams& p = params_.smc;
-  const double lambda = p.lambda * gain_schedule_.scale();  // the scheduled gains of this tick
+  const double lambda = p.lambda * g;
   const double s = e[2] + 2.0 * lambda * e[1] + lambda * lambda * e[0];  // eq. (10)
-  const double linear =
-      p.boundary_layer == BoundaryLayer::kLinear ? p.sliding_bandwidth_rad_s * gain_schedule_.scale() * s : 0.0;
+  const double linear = p.boundary_layer == BoundaryLayer::kLinear ? p.sliding_bandwidth_rad_s * g * s : 0.0;
   return 2.0 * lambda * e[2] + lambda * lambda * e[1] + kappa * sat(s / phi) + linear;
 }
 
@@ -431,7 +430,7 @@ ControlOutput SmcController::step(const TickInput& in) noexcept {
                    diag.kappa * sat(diag.s / diag.phi) - linear;  // in the printed order: reproduce stays bit for bit
   // The feedback part of w, for the feedback-error label: on the label's own observer's errors if it has one.
   const std::array<double, 3> label_e = label_differentiator_ ? label_errors(out.ref) : std::array{e, e_dot, e_ddot};
-  const double feedback = feedback_of(label_e, diag.kappa, diag.phi);
+  const double feedback = feedback_of(label_e, diag.kappa, diag.phi, g);
   double u = feedforward_ ? feedforward_->inverse(w, gains) : w / b_hat_;
   if (p.u_max_V > 0.0 && std::abs(u) > p.u_max_V) {
     u = std::copysign(p.u_max_V, u);

@@ -90,8 +90,9 @@ class SmcController final : public Controller {
   std::array<double, 3> state_estimate(const ReferenceSample& ref) const noexcept;
   // e, e', e'' from the label's observer (label_differentiator_ must exist).
   std::array<double, 3> label_errors(const ReferenceSample& ref) const noexcept;
-  // 2 lambda e'' + lambda^2 e' + kappa sat(s / phi) (+ the linear layer's term): the feedback of eq. (12) at e.
-  double feedback_of(const std::array<double, 3>& e, double kappa, double phi) const noexcept;
+  // 2 lambda e'' + lambda^2 e' + kappa sat(s / phi) (+ the linear layer's term): the feedback of eq. (12) at e, with
+  // lambda and omega_s times this tick's gain scale g (error_gain_schedule.hpp; 1: as given).
+  double feedback_of(const std::array<double, 3>& e, double kappa, double phi, double g) const noexcept;
   double f_hat(const std::array<double, 3>& x_hat, const ReferenceSample& ref) const noexcept;
   // f_hat plus, with the model-inverse feed-forward, B(u) - b_hat u (see step()).
   double model_f_hat(double fh, double u, const ModelFeedforward::Gains& gains) const noexcept;
