@@ -150,6 +150,13 @@ void ControllerParams::validate() const {
     require_positive("gp.basis_prior_std", gp.basis_prior_std);
     require_positive("gp.basis_noise_std", gp.basis_noise_std);
     require_non_negative("gp.basis_drift", gp.basis_drift);
+    if (!(gp.basis_spool_share >= 0.0 && gp.basis_spool_share < 1.0)) {
+      const std::string value = shortest_double(gp.basis_spool_share);
+      throw FieldError("gp.basis_spool_share", value, "in [0, 1)",
+                       "gp.basis_spool_share = " + value + " is not allowed: it is the share of the valve's relative "
+                       "gain and edge errors that the spool's gain explains on both sides, in [0, 1) (at 1 the "
+                       "edges' errors would follow the gains' exactly and the prior would be singular)");
+    }
   }
   FeatureMap check(gp.features, gp.feature_scales);
   gp.hyper.validate(check.dim(), "gp");
@@ -224,7 +231,7 @@ SmcController::SmcController(const ControllerParams& params, const TrajectoryPar
       }
       valve_basis_.emplace(params_.nominal);
       const std::array<double, kValveBasisSize> prior_mean{};
-      const std::array<double, kValveBasisSize * kValveBasisSize> prior_cov = valve_prior_covariance(g.basis_prior_std);
+      const std::array<double, kValveBasisSize * kValveBasisSize> prior_cov = valve_prior_covariance(params_.nominal, g.basis_prior_std, g.basis_spool_share);
       const BasisRegression regression(kValveBasisSize, prior_mean, prior_cov, g.basis_noise_std,
                                        g.basis_drift * std::sqrt(control_period_s));  // per pair: one per tick
       compensator_ = std::make_unique<BasisCompensator>(regression, std::move(gp));

@@ -17,7 +17,14 @@ std::array<double, kValveBasisSize> ValveBasis::operator()(const ReferenceSample
   return {};
 }
 
-std::array<double, kValveBasisSize * kValveBasisSize> valve_prior_covariance(double gain_std) noexcept {
+namespace {
+
+double sign_of(double x) noexcept { return x > 0.0 ? 1.0 : (x < 0.0 ? -1.0 : 0.0); }
+
+}  // namespace
+
+std::array<double, kValveBasisSize * kValveBasisSize> valve_prior_covariance(const EhaParams& nominal, double gain_std,
+                                                                             double spool_share) noexcept {
   // Order of h: right gain, right edge, left gain, left edge, right bulk modulus, left bulk modulus.
   const std::array<double, kValveBasisSize> sd{gain_std, gain_std, gain_std, gain_std, gain_std / 1.5, gain_std / 1.5};
   std::array<std::array<double, kValveBasisSize>, kValveBasisSize> corr{};
@@ -26,9 +33,15 @@ std::array<double, kValveBasisSize * kValveBasisSize> valve_prior_covariance(dou
     corr[i][j] = c;
     corr[j][i] = c;
   };
-  set(0, 2, 1.25 / 2.25);
+  const double s = spool_share;
+  const double right = sign_of(nominal.deadzone_right_V);
+  const double left = sign_of(nominal.deadzone_left_V);
+  set(0, 2, (1.25 + s) / 2.25);
+  set(1, 3, right * left * s);
   for (const std::size_t g : {0u, 2u}) {
     for (const std::size_t b : {4u, 5u}) set(g, b, -1.0 / 1.5);
+    set(1, g, -right * s / 1.5);
+    set(3, g, -left * s / 1.5);
   }
   set(4, 5, 0.95);
   std::array<double, kValveBasisSize * kValveBasisSize> cov{};

@@ -127,6 +127,7 @@ Scenario envelope_scenario(const Scenario& base, const std::string& name, double
   c.gp.basis_noise_std = kEnvelopeBasisNoiseStd;
   c.gp.basis_prior_std = kEnvelopeBasisPriorStd;
   c.gp.basis_drift = kEnvelopeBasisDrift;
+  c.gp.basis_spool_share = kEnvelopeBasisSpoolShare;
   c.smc.lambda = kEnvelopeLambdaPerOmegaH * omega_h;
   c.smc.differentiate = DifferentiatedSignal::kTrackingError;
   c.differentiator.high_gain_bandwidth_rad_s = r * kEnvelopeObserverPerOmegaH * omega_h;

@@ -149,12 +149,17 @@ TEST(ValveBasis, IsZeroOnTheModelAndOnOneBranchAtATime) {
   for (const double h : none) EXPECT_EQ(h, 0.0);
 }
 
-// The prior's correlations against those of the true coefficients over the Monte Carlo set's plants
-// (beta_e, k_l, k_r, Ps, delta_l, delta_r each uniform within +-20 %, tune's robust_cost set), sampled.
-TEST(ValveBasis, ThePriorCorrelationsAreThoseOfTheMonteCarloPlants) {
+// The prior's correlations against those of the true coefficients over a population of plants, sampled.
+// spool_share = 0: the Monte Carlo set's (beta_e, k_l, k_r, Ps, delta_l, delta_r each uniform within +-20 %,
+// tune's robust_cost set). spool_share = s > 0: the spool's gain c (V to stroke) drawn once per plant for both
+// sides, k = K_q c and delta = lap / c: k_x *= (1 + e_c)(1 + e_qx), delta_x *= (1 + e_lapx) / (1 + e_c), e_c
+// uniform with s of the +-20 % draw's variance, e_q and e_lap with 1 - s of it: the population the prior assumes.
+std::array<double, kValveBasisSize * kValveBasisSize> sampled_coefficient_covariance(double spool_share) {
   const EhaParams nominal;
   std::mt19937 rng(2019);
   std::uniform_real_distribution<double> u(0.8, 1.2);
+  std::uniform_real_distribution<double> spool(-0.2 * std::sqrt(spool_share), 0.2 * std::sqrt(spool_share));
+  std::uniform_real_distribution<double> side(-0.2 * std::sqrt(1.0 - spool_share), 0.2 * std::sqrt(1.0 - spool_share));
   constexpr std::size_t n = kValveBasisSize;
   std::array<double, n> sum{};
   std::array<double, n * n> sum2{};
@@ -162,11 +167,12 @@ TEST(ValveBasis, ThePriorCorrelationsAreThoseOfTheMonteCarloPlants) {
   for (int k = 0; k < draws; ++k) {
     EhaParams p = nominal;
     p.bulk_modulus_Pa *= u(rng);
-    p.valve_gain_left_m_V *= u(rng);
-    p.valve_gain_right_m_V *= u(rng);
     p.supply_pressure_Pa *= u(rng);
-    p.deadzone_left_V *= u(rng);
-    p.deadzone_right_V *= u(rng);
+    const double c = 1.0 + spool(rng);
+    p.valve_gain_left_m_V *= c * (1.0 + side(rng));
+    p.valve_gain_right_m_V *= c * (1.0 + side(rng));
+    p.deadzone_left_V *= (1.0 + side(rng)) / c;
+    p.deadzone_right_V *= (1.0 + side(rng)) / c;
     const std::array<double, n> b = true_coefficients(nominal, p);
     for (std::size_t i = 0; i < n; ++i) {
       sum[i] += b[i];
@@ -177,19 +183,57 @@ TEST(ValveBasis, ThePriorCorrelationsAreThoseOfTheMonteCarloPlants) {
   for (std::size_t i = 0; i < n; ++i) {
     for (std::size_t j = 0; j < n; ++j) cov[i * n + j] = sum2[i * n + j] / draws - sum[i] * sum[j] / draws / draws;
   }
-  const std::array<double, n * n> prior = valve_prior_covariance(0.5);
-  for (std::size_t i = 0; i < n; ++i) {
-    for (std::size_t j = 0; j < n; ++j) {
-      if (i == j) continue;
-      const double sampled = cov[i * n + j] / std::sqrt(cov[i * n + i] * cov[j * n + j]);
-      const double assumed = prior[i * n + j] / std::sqrt(prior[i * n + i] * prior[j * n + j]);
-      EXPECT_NEAR(assumed, sampled, 0.1) << "correlation " << i << ", " << j;
+  return cov;
+}
+
+TEST(ValveBasis, ThePriorCorrelationsAreThoseOfTheMonteCarloPlants) {
+  constexpr std::size_t n = kValveBasisSize;
+  for (const double spool_share : {0.0, 0.5, 0.8}) {
+    const std::array<double, n * n> cov = sampled_coefficient_covariance(spool_share);
+    const std::array<double, n * n> prior = valve_prior_covariance(EhaParams{}, 0.5, spool_share);
+    for (std::size_t i = 0; i < n; ++i) {
+      for (std::size_t j = 0; j < n; ++j) {
+        if (i == j) continue;
+        const double sampled = cov[i * n + j] / std::sqrt(cov[i * n + i] * cov[j * n + j]);
+        const double assumed = prior[i * n + j] / std::sqrt(prior[i * n + i] * prior[j * n + j]);
+        EXPECT_NEAR(assumed, sampled, 0.1) << "spool share " << spool_share << ": correlation " << i << ", " << j;
+      }
+    }
+    // The gain coefficients' std over 1.5 is the bulk-modulus ones': their ratio within 15 %.
+    EXPECT_NEAR(std::sqrt(cov[0] / cov[4 * n + 4]), 1.5, 0.225) << spool_share;
+    const std::array<double, n> zero{};
+    EXPECT_NO_THROW(BasisRegression(n, zero, prior, 1.0, 0.0)) << spool_share;  // positive definite
+  }
+}
+
+// With the spool's share, the edge of a branch not yet visited is predicted from the other's: the posterior mean
+// of delta_l - delta_hat_l after the right branch's coefficients are learned exactly has the sign of the true
+// error when both edges widen (the mismatched plant: a weaker drive), none without it.
+TEST(ValveBasis, TheSpoolsSharePredictsTheOtherBranchsEdge) {
+  constexpr std::size_t n = kValveBasisSize;
+  const EhaParams nominal;
+  const std::array<double, n> truth = true_coefficients(nominal, test::mismatched_plant());
+  ASSERT_GT(truth[1], 0.0);  // the right edge moved right
+  ASSERT_LT(truth[3], 0.0);  // the left edge moved left
+  for (const double spool_share : {0.0, 0.5}) {
+    const std::array<double, n> zero{};
+    BasisRegression r(n, zero, valve_prior_covariance(nominal, 0.3, spool_share), 1e-3, 0.0);
+    // Exact labels of the right branch's coefficients alone, each seen on its own: h = e_i for i in {0, 1, 4}.
+    for (int repeat = 0; repeat < 50; ++repeat) {
+      for (const std::size_t i : {0u, 1u, 4u}) {
+        std::array<double, n> h{};
+        h[i] = 1.0;
+        ASSERT_TRUE(r.update(h, truth[i]));
+      }
+    }
+    const double left_edge = r.coefficients()[3];
+    if (spool_share == 0.0) {
+      EXPECT_NEAR(left_edge, 0.0, 1e-6);
+    } else {
+      EXPECT_LT(left_edge, 0.3 * truth[3]);  // at least 30 % of the true error predicted, the same sign
+      EXPECT_GT(left_edge, 1.5 * truth[3]);  // and not past it by half
     }
   }
-  // The gain coefficients' std over 1.5 is the bulk-modulus ones': their ratio within 15 %.
-  EXPECT_NEAR(std::sqrt(cov[0] / cov[4 * n + 4]), 1.5, 0.225);
-  const std::array<double, n> zero{};
-  EXPECT_NO_THROW(BasisRegression(n, zero, prior, 1.0, 0.0));  // positive definite
 }
 
 // Any gp.basis_prior_std > 0 gives a covariance symmetric to the bit, which BasisRegression accepts (0.3 was
@@ -198,11 +242,15 @@ TEST(ValveBasis, PriorCovarianceIsSymmetricForAnyStd) {
   constexpr std::size_t n = kValveBasisSize;
   const std::array<double, n> zero{};
   for (double std : {0.01, 0.1, 0.3, 0.7, 1.9, 123.4}) {
-    const std::array<double, n * n> prior = valve_prior_covariance(std);
-    for (std::size_t i = 0; i < n; ++i) {
-      for (std::size_t j = 0; j < n; ++j) EXPECT_EQ(prior[i * n + j], prior[j * n + i]) << std << ": " << i << ", " << j;
+    for (const double spool_share : {0.0, 0.5, 0.99}) {
+      const std::array<double, n * n> prior = valve_prior_covariance(EhaParams{}, std, spool_share);
+      for (std::size_t i = 0; i < n; ++i) {
+        for (std::size_t j = 0; j < n; ++j) {
+          EXPECT_EQ(prior[i * n + j], prior[j * n + i]) << std << ", " << spool_share << ": " << i << ", " << j;
+        }
+      }
+      EXPECT_NO_THROW(BasisRegression(n, zero, prior, 1.0, 0.0)) << std << ", " << spool_share;
     }
-    EXPECT_NO_THROW(BasisRegression(n, zero, prior, 1.0, 0.0)) << std;
   }
 }
 
@@ -255,6 +303,18 @@ TEST(ValveBasis, TheBasisIsRefusedWithoutTheModelInverseNamingBothFields) {
   p.gp.basis_noise_std = 0.0;
   EXPECT_THROW(p.validate(), std::invalid_argument);
   p.gp.basis_noise_std = 300.0;
+  EXPECT_NO_THROW(p.validate());
+  for (const double bad : {-0.1, 1.0, 1.5, std::nan("")}) {
+    p.gp.basis_spool_share = bad;
+    try {
+      p.validate();
+      FAIL() << "gp.basis_spool_share = " << bad << " was accepted";
+    } catch (const FieldError& e) {
+      EXPECT_NE(std::string(e.what()).find("gp.basis_spool_share"), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("[0, 1)"), std::string::npos) << e.what();
+    }
+  }
+  p.gp.basis_spool_share = 0.0;
   EXPECT_NO_THROW(p.validate());
 }
 

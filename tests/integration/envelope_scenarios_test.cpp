@@ -131,6 +131,17 @@ TEST(EnvelopeScenario, TheErrorScheduledGainsHalveTheNoiseFloor) {
   EXPECT_LT(fast.steady_rms_m, 1.1 * fast_fixed.steady_rms_m) << "fixed gains " << fast_fixed.steady_rms_m << " m";
 }
 
+// The mismatched plant's slowest cosine (30 s, 0.9 period) first moves left at 16.7 s, in the scored half: the
+// left edge, 20 % wider, never seen. With the spool's share of the prior (gp.basis_spool_share, valve_basis.hpp)
+// the basis predicts it from the right branch's wider edge and lower gain: the error 0.31 -> 0.20 um at 1 kHz.
+TEST(EnvelopeScenario, TheSpoolsShareOfThePriorPredictsABranchNotYetVisited) {
+  const Result shared = run("cobem2019-1khz-envelope", "smc-gp", join(cosine(0.03, 0.5), kMismatch));
+  const Result independent =
+      run("cobem2019-1khz-envelope", "smc-gp", join(join(cosine(0.03, 0.5), kMismatch), {"gp.basis_spool_share=0"}));
+  ASSERT_FALSE(shared.diverged);
+  EXPECT_LT(shared.steady_rms_m, 0.75 * independent.steady_rms_m) << "independent edges " << independent.steady_rms_m;
+}
+
 TEST(EnvelopeScenario, TracksTheNominalPlantWithinTwoPercent) {
   for (double f : {0.03, 0.3, 1.0}) {
     const double amplitude = 0.1 * 19.8e-3 / (2.0 * std::numbers::pi * f);

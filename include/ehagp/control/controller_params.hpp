@@ -42,7 +42,7 @@ struct GpCompensatorParams {
   std::size_t label_lead_ticks = 0;  // m, 0..kMaxLabelLead
   std::size_t subsample = 1;         // n, 1..kMaxLabelSubsample
   // Explicit basis functions of the mean (GPML 2.7; docs/envelope.md "A GP with explicit basis functions"):
-  // d_hat = h(x_d)^T beta (+ the GP's mean on the rest), beta ~ N(0, B) with B = valve_prior_covariance(prior_std)
+  // d_hat = h(x_d)^T beta (+ the GP's mean on the rest), beta ~ N(0, B) with B = valve_prior_covariance(...)
   // learned from the label by the recursion of basis_regression.hpp with the label noise noise_std and a random
   // walk of drift per sqrt(s). The basis learns the controller's label (controller.label: feedback-error, or
   // reference-residual for the model's residual at the state). The defaults of the basis_* fields are session 7's
@@ -51,6 +51,7 @@ struct GpCompensatorParams {
   double basis_prior_std = 0.01;   // the gain coefficients' prior std (edges: V; bulk modulus: / 1.5), > 0
   double basis_noise_std = 300.0;  // sigma_n of the recursion, m/s^3, > 0: sets its gain h'Ph / (h'Ph + sigma_n^2)
   double basis_drift = 0.1;        // each coefficient's random walk, std per sqrt(s), >= 0 (0: no forgetting)
+  double basis_spool_share = 0.0;  // share of the valve's relative errors from its spool's gain (both sides), in [0, 1)
   bool basis_residual_gp = false;  // true: the window GP learns what the basis misses (diverges with the linear layer)
 };
 

@@ -55,7 +55,17 @@ class ValveBasis {
 // the gain coefficients have variance 2.25 v and correlation 1.25 / 2.25 = 0.56 with each other, the bulk-modulus
 // ones variance v, correlation -1 / 1.5 = -0.67 with each gain one and 1 with each other (0.95 here, to keep B
 // positive definite). gain_std is the gain coefficients' std (gp.basis_prior_std), the bulk-modulus ones' is
-// gain_std / 1.5; the edges' (V) is gain_std and independent (delta_l and delta_r are separate parts).
-std::array<double, kValveBasisSize * kValveBasisSize> valve_prior_covariance(double gain_std) noexcept;
+// gain_std / 1.5; the edges' (V) is gain_std.
+//
+// The spool (gp.basis_spool_share = s): the drive moves the spool c metres per volt, the flow follows the spool's
+// travel past each land's lap, so k = K_q c and delta = lap / c on each side. A relative error e_c of c is common
+// to both sides: e_k = e_c + e_q, e_delta = e_lap - e_c (e_q, e_lap per side), with s v of each relative
+// variance v from e_c and (1 - s) v per side. Then, besides the above, the gain coefficients' correlation is
+// (1.25 + s) / 2.25, the edges' sign(delta_r delta_l) s (both edges widen or narrow together), and each edge's
+// with each gain coefficient -sign(delta) s / 1.5 (a weaker drive: lower gains, wider edges). s = 0: the edges
+// independent (the Monte Carlo set's draws, ThePriorCorrelationsAreThoseOfTheMonteCarloPlants checks both).
+// nominal: the model's dead-zone edges (their signs); spool_share in [0, 1), validated by the caller.
+std::array<double, kValveBasisSize * kValveBasisSize> valve_prior_covariance(const EhaParams& nominal, double gain_std,
+                                                                             double spool_share) noexcept;
 
 }  // namespace ehagp

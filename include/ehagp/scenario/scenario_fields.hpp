@@ -172,6 +172,9 @@ void visit_scenario_fields(Scenario& s, Visitor&& v) {
   v("gp", "basis_noise_std", gp.basis_noise_std,
     "sigma_n of the basis regression, m/s^3, > 0: its gain per pair is h'Ph / (h'Ph + sigma_n^2)");
   v("gp", "basis_drift", gp.basis_drift, "random walk of each basis coefficient, std per sqrt(s), >= 0 (0: no forgetting)");
+  v("gp", "basis_spool_share", gp.basis_spool_share,
+    "share of the valve's relative gain and edge errors from its spool's gain, common to both sides (a weaker drive: "
+    "lower gains, wider edges), correlating them in the prior, in [0, 1) (0: independent)");
   v("gp", "basis_residual_gp", gp.basis_residual_gp, "true: the window GP learns what the basis misses (GPML 2.7) | false: the basis alone");
 }
 
