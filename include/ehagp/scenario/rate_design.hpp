@@ -110,7 +110,7 @@ inline constexpr double kEnvelopeBasisDrift = 0.01;
 // valve_basis.hpp): an agnostic split between what moves both sides (the drive's volts to stroke) and what moves
 // one (a port's width, a land's lap). Measured (docs/envelope.md, session 11): the mismatched plant at 1 kHz 10 -> 11
 // of 14 points >= 3x, 500 Hz 10 -> 13, 100 Hz 5 -> 8 (a branch first visited is predicted from the other);
-// the Monte Carlo set's independent draws 0 diverged, medians within +-18 %.
+// on the Monte Carlo set's independent draws 0 diverged, medians of RMS/A -6 ... +18 % of 0.
 inline constexpr double kEnvelopeBasisSpoolShare = 0.5;
 // The gains scheduled on the error (controller.gain_floor, error_gain_schedule.hpp): down to 0.3 x lambda and omega_s
 // where the error stays within the sensor's noise std (full_gain_error_m = sqrt(q^2/12 + sigma^2)), the full gains
