@@ -136,6 +136,11 @@ void ControllerParams::validate() const {
   if (gp.subsample < 1 || gp.subsample > kMaxLabelSubsample) {
     throw FieldError("gp.subsample", std::to_string(gp.subsample), ">= 1 and <= " + std::to_string(kMaxLabelSubsample));
   }
+  if (gp.basis_edges_in_inverse && gp.basis == GpBasis::kNone) {
+    throw FieldError("gp.basis_edges_in_inverse", "true", "false unless gp.basis = \"valve\"",
+                     "gp.basis_edges_in_inverse = true is not allowed with gp.basis = \"none\": the edges it puts "
+                     "in the dead-zone inverse are the valve basis's; set gp.basis = \"valve\" or leave it false");
+  }
   if (gp.basis != GpBasis::kNone) {
     if (smc.feedforward != FeedforwardKind::kModelInverse) {
       throw FieldError("gp.basis", "\"valve\"", "\"none\" unless controller.feedforward = \"model-inverse\"",
@@ -234,7 +239,9 @@ SmcController::SmcController(const ControllerParams& params, const TrajectoryPar
       const std::array<double, kValveBasisSize * kValveBasisSize> prior_cov = valve_prior_covariance(params_.nominal, g.basis_prior_std, g.basis_spool_share);
       const BasisRegression regression(kValveBasisSize, prior_mean, prior_cov, g.basis_noise_std,
                                        g.basis_drift * std::sqrt(control_period_s));  // per pair: one per tick
-      compensator_ = std::make_unique<BasisCompensator>(regression, std::move(gp));
+      auto basis = std::make_unique<BasisCompensator>(regression, std::move(gp));
+      if (g.basis_edges_in_inverse) basis_edges_ = &basis->regression();
+      compensator_ = std::move(basis);
       break;
     }
   }
@@ -407,8 +414,10 @@ ControlOutput SmcController::step(const TickInput& in) noexcept {
                               ? in.oracle_residual  // d* at the reference (SimulatedController)
                               : oracle_jerk - model_f_hat(fh, u_prev_, gains) - b_hat_ * u_prev_;
   if (kind == CompensatorKind::kOracle && !std::isfinite(oracle_d)) out.flags |= kFlagNoOracle;
+  std::array<double, kValveBasisSize> h{};
   if (valve_basis_) {  // gp.basis = valve: h of this tick (valve_basis.hpp), r_hat = x_d''' - f_hat(x_d)
-    compensator_->set_basis((*valve_basis_)(ff_ref, out.ref.jerk - fh, gains));
+    h = (*valve_basis_)(ff_ref, out.ref.jerk - fh, gains);
+    compensator_->set_basis(h);
   }
   const DisturbanceEstimate est = compensator_->estimate(features, oracle_d);
   diag.d_hat = std::isfinite(est.mean) ? est.mean : 0.0;
@@ -438,7 +447,18 @@ ControlOutput SmcController::step(const TickInput& in) noexcept {
   // The feedback part of w, for the feedback-error label: on the label's own observer's errors if it has one.
   const std::array<double, 3> label_e = label_differentiator_ ? label_errors(out.ref) : std::array{e, e_dot, e_ddot};
   const double feedback = feedback_of(label_e, diag.kappa, diag.phi, g);
-  double u = feedforward_ ? feedforward_->inverse(w, gains) : w / b_hat_;
+  double u = 0.0;
+  if (basis_edges_ != nullptr) {
+    // gp.basis_edges_in_inverse: d_hat carries the basis's edge error on r_hat's branch (h[1] or h[3]); without it
+    // the demand v picks the branch, and the inverse jumps to that branch's learned edge, delta + beta_edge. On
+    // r_hat's branch this is the same u; across it (the feedback turned the demand) it lands on the other branch's
+    // own learned edge instead of carrying this one's error over (docs/envelope.md design item 8).
+    const std::span<const double> beta = basis_edges_->coefficients();
+    const double v = w + h[1] * beta[1] + h[3] * beta[3];
+    u = feedforward_->inverse(v, gains, ModelFeedforward::EdgeShift{beta[3], beta[1]});
+  } else {
+    u = feedforward_ ? feedforward_->inverse(w, gains) : w / b_hat_;
+  }
   if (p.u_max_V > 0.0 && std::abs(u) > p.u_max_V) {
     u = std::copysign(p.u_max_V, u);
     out.flags |= kFlagSaturated;

@@ -35,17 +35,21 @@ double ModelFeedforward::input_term(double u, const Gains& g) const noexcept {
   return 0.0;
 }
 
-double ModelFeedforward::inverse(double w, const Gains& g) const noexcept {
+double ModelFeedforward::inverse(double w, const Gains& g) const noexcept { return inverse(w, g, EdgeShift{}); }
+
+double ModelFeedforward::inverse(double w, const Gains& g, EdgeShift shift) const noexcept {
+  const double left = delta_left_ + shift.left;  // + 0.0: the model's edges to the bit
+  const double right = delta_right_ + shift.right;
   if (blend_ <= 0.0) {  // the exact inverse; w = 0 (or no gain left) closes the spool in the dead zone's middle
-    if (w > 0.0 && g.right > 0.0) return delta_right_ + w / g.right;
-    if (w < 0.0 && g.left > 0.0) return delta_left_ + w / g.left;
-    return 0.5 * (delta_left_ + delta_right_);
+    if (w > 0.0 && g.right > 0.0) return right + w / g.right;
+    if (w < 0.0 && g.left > 0.0) return left + w / g.left;
+    return 0.5 * (left + right);
   }
-  if (w >= blend_ && g.right > 0.0) return delta_right_ + w / g.right;
-  if (w <= -blend_ && g.left > 0.0) return delta_left_ + w / g.left;
+  if (w >= blend_ && g.right > 0.0) return right + w / g.right;
+  if (w <= -blend_ && g.left > 0.0) return left + w / g.left;
   // Linear between the two edges of the blend: continuous, monotone in w.
-  const double lo = g.left > 0.0 ? delta_left_ - blend_ / g.left : delta_left_;
-  const double hi = g.right > 0.0 ? delta_right_ + blend_ / g.right : delta_right_;
+  const double lo = g.left > 0.0 ? left - blend_ / g.left : left;
+  const double hi = g.right > 0.0 ? right + blend_ / g.right : right;
   return lo + (hi - lo) * (w + blend_) / (2.0 * blend_);
 }
 

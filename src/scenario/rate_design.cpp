@@ -124,6 +124,7 @@ Scenario envelope_scenario(const Scenario& base, const std::string& name, double
   c.gp.prior_mean = GpPriorMean::kZero;
   c.gp.basis = GpBasis::kValve;
   c.gp.basis_residual_gp = true;
+  c.gp.basis_edges_in_inverse = true;
   c.gp.basis_noise_std = kEnvelopeBasisNoiseStd;
   c.gp.basis_prior_std = kEnvelopeBasisPriorStd;
   c.gp.basis_drift = kEnvelopeBasisDrift;

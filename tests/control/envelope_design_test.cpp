@@ -42,6 +42,31 @@ TEST(ModelFeedforward, InverseMakesThePlantProduceTheAskedJerk) {
   }
 }
 
+// The inverse with shifted edges is the inverse of the plant whose dead zone has those edges (the gains do not
+// depend on the edges); with no shift it is the plain inverse to the bit.
+TEST(ModelFeedforward, ShiftedEdgesInvertThePlantWithThoseEdges) {
+  const EhaParams p;
+  const ModelFeedforward ff(p, 0.0);
+  for (const ModelFeedforward::EdgeShift shift :
+       {ModelFeedforward::EdgeShift{0.22, -0.18}, ModelFeedforward::EdgeShift{-0.3, 0.25}}) {
+    EhaParams q = p;
+    q.deadzone_left_V += shift.left;
+    q.deadzone_right_V += shift.right;
+    const EhaPlant plant(q);
+    for (const ReferenceSample& r : {reference(0.0, 0.0, 0.0, 0.0), reference(0.05, 0.01, 0.5, 2.0),
+                                     reference(-0.1, -0.015, -3.0, -40.0)}) {
+      const ModelFeedforward::Gains g = ff.gains(r);
+      const State x(r.position, r.velocity, r.acceleration);
+      for (double w : {-3000.0, -100.0, -1.0, 1.0, 50.0, 2500.0}) {
+        const double u = ff.inverse(w, g, shift);
+        EXPECT_NEAR(plant.jerk(x, u), w + ff.drift(r), 1e-9 * std::abs(w) + 1e-9) << "w = " << w;
+        EXPECT_EQ(ff.inverse(w, g, ModelFeedforward::EdgeShift{}), ff.inverse(w, g));
+      }
+      EXPECT_DOUBLE_EQ(ff.inverse(0.0, g, shift), 0.5 * (q.deadzone_left_V + q.deadzone_right_V));
+    }
+  }
+}
+
 TEST(ModelFeedforward, BlendIsContinuousAndMonotone) {
   const EhaParams p;
   const double w0 = 20.0;

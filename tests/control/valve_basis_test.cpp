@@ -316,6 +316,16 @@ TEST(ValveBasis, TheBasisIsRefusedWithoutTheModelInverseNamingBothFields) {
   }
   p.gp.basis_spool_share = 0.0;
   EXPECT_NO_THROW(p.validate());
+  p.gp.basis_edges_in_inverse = true;
+  EXPECT_NO_THROW(p.validate());
+  p.gp.basis = GpBasis::kNone;
+  try {
+    p.validate();
+    FAIL() << "gp.basis_edges_in_inverse without the basis was accepted";
+  } catch (const FieldError& e) {
+    EXPECT_NE(std::string(e.what()).find("gp.basis_edges_in_inverse"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("gp.basis"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace

@@ -142,6 +142,18 @@ TEST(EnvelopeScenario, TheSpoolsShareOfThePriorPredictsABranchNotYetVisited) {
   EXPECT_LT(shared.steady_rms_m, 0.75 * independent.steady_rms_m) << "independent edges " << independent.steady_rms_m;
 }
 
+// A dead zone 20 % narrower than the model's: the exact inverse's jump across the model's dead zone lands past
+// the true edges, a relay inside the loop (docs/envelope.md design item 8). With each branch's learned edge in the
+// inverse the 1 Hz/10 % cosine is 2.61 -> 0.48 um at 1 kHz.
+TEST(EnvelopeScenario, TheLearnedEdgesInTheInverseTrackADeadZoneNarrowerThanTheModels) {
+  const std::vector<std::string> narrow{"plant.deadzone_left_V=-0.88", "plant.deadzone_right_V=0.72"};
+  const Result learned = run("cobem2019-1khz-envelope", "smc-gp", join(cosine(1.0, 0.1), narrow));
+  const Result model =
+      run("cobem2019-1khz-envelope", "smc-gp", join(join(cosine(1.0, 0.1), narrow), {"gp.basis_edges_in_inverse=false"}));
+  ASSERT_FALSE(learned.diverged);
+  EXPECT_LT(learned.steady_rms_m, 0.4 * model.steady_rms_m) << "the model's edges " << model.steady_rms_m << " m";
+}
+
 TEST(EnvelopeScenario, TracksTheNominalPlantWithinTwoPercent) {
   for (double f : {0.03, 0.3, 1.0}) {
     const double amplitude = 0.1 * 19.8e-3 / (2.0 * std::numbers::pi * f);

@@ -112,6 +112,7 @@ class SmcController final : public Controller {
   std::unique_ptr<Differentiator> label_differentiator_;  // controller.label_observer_bandwidth_rad_s > 0
   std::unique_ptr<Compensator> compensator_;
   GpCompensator* gp_ = nullptr;                  // the compensator's window GP (smc-gp; with gp.basis, its residual GP)
+  const BasisRegression* basis_edges_ = nullptr;  // gp.basis_edges_in_inverse: the basis whose edges the inverse uses
   std::optional<ValveBasis> valve_basis_;        // gp.basis = valve
   std::optional<ModelFeedforward> feedforward_;  // controller.feedforward = model-inverse
   ConformalGain conformal_;                      // controller.gain_rule = conformal

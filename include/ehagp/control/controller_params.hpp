@@ -53,6 +53,9 @@ struct GpCompensatorParams {
   double basis_drift = 0.1;        // each coefficient's random walk, std per sqrt(s), >= 0 (0: no forgetting)
   double basis_spool_share = 0.0;  // share of the valve's relative errors from its spool's gain (both sides), in [0, 1)
   bool basis_residual_gp = false;  // true: the window GP learns what the basis misses (diverges with the linear layer)
+  // true: the dead-zone inverse jumps to each branch's learned edge, the branch picked by the demand without the
+  // basis's edge term; false: that edge term rides in d_hat on the reference's branch (r_hat's sign).
+  bool basis_edges_in_inverse = false;
 };
 
 // The servo loops p-ff and pid-ff (servo_controller.hpp, docs/baselines.md). A gain

@@ -35,8 +35,15 @@ class ModelFeedforward {
   double drift(const ReferenceSample& ref) const noexcept;
   // B(u; x_d), m/s^3: the model's input term.
   double input_term(double u, const Gains& g) const noexcept;
-  // u with B(u; x_d) = w outside the blend, continuous inside it, V.
+  // Shifts of the dead zone's edges, V (the valve basis's learned edge errors; zero: the model's edges).
+  struct EdgeShift {
+    double left = 0.0;
+    double right = 0.0;
+  };
+  // u with B(u; x_d) = w outside the blend, continuous inside it, V; the second with the edges at
+  // delta_l + shift.left and delta_r + shift.right.
   double inverse(double w, const Gains& g) const noexcept;
+  double inverse(double w, const Gains& g, EdgeShift shift) const noexcept;
 
  private:
   LinearCoefficients a_;
