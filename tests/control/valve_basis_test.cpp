@@ -20,6 +20,7 @@
 #include "ehagp/scenario/scenario.hpp"
 #include "ehagp/plant/eha_params.hpp"
 #include "ehagp/sim/reference_residual.hpp"
+#include "support/expect_refused.hpp"
 #include "support/mismatched_plant.hpp"
 
 namespace ehagp {
@@ -306,26 +307,14 @@ TEST(ValveBasis, TheBasisIsRefusedWithoutTheModelInverseNamingBothFields) {
   EXPECT_NO_THROW(p.validate());
   for (const double bad : {-0.1, 1.0, 1.5, std::nan("")}) {
     p.gp.basis_spool_share = bad;
-    try {
-      p.validate();
-      FAIL() << "gp.basis_spool_share = " << bad << " was accepted";
-    } catch (const FieldError& e) {
-      EXPECT_NE(std::string(e.what()).find("gp.basis_spool_share"), std::string::npos) << e.what();
-      EXPECT_NE(std::string(e.what()).find("[0, 1)"), std::string::npos) << e.what();
-    }
+    test::expect_refused(p, "gp.basis_spool_share", "[0, 1)");
   }
   p.gp.basis_spool_share = 0.0;
   EXPECT_NO_THROW(p.validate());
   p.gp.basis_edges_in_inverse = true;
   EXPECT_NO_THROW(p.validate());
   p.gp.basis = GpBasis::kNone;
-  try {
-    p.validate();
-    FAIL() << "gp.basis_edges_in_inverse without the basis was accepted";
-  } catch (const FieldError& e) {
-    EXPECT_NE(std::string(e.what()).find("gp.basis_edges_in_inverse"), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find("gp.basis"), std::string::npos) << e.what();
-  }
+  test::expect_refused(p, "gp.basis_edges_in_inverse", "gp.basis = \"valve\"");
 }
 
 }  // namespace
