@@ -18,7 +18,6 @@ Scenario first_guess(const Scenario& base, const IdentifiedPlant& plant, const T
   s = target.references == ReferenceFamily::kEnvelope
           ? envelope_scenario(s, "tuned", target.control_rate_hz, target.sensor)
           : rate_aware_scenario(s, "tuned", target.control_rate_hz, target.sensor);
-  s.controller.gp.basis_spool_share = 0.0;  // first_guess.hpp: an identified plant's errors are not a drive's
   if (target.sim_rate_hz != 0.0) {
     const double ratio = target.sim_rate_hz / target.control_rate_hz;
     if (!(ratio >= kSimRatePerControlRate) || std::abs(ratio - std::round(ratio)) > 1e-9 * ratio) {

@@ -36,19 +36,6 @@ TEST(TuneFirstGuess, IdentifiedPlantGainAndRateRules) {
   EXPECT_NEAR(s.controller.smc.sliding_bandwidth_rad_s, 4.0 * std::sqrt(id.a1) * w_o / 500.0, 1e-9);
 }
 
-// For the envelope family: the envelope design, its valve prior with the edges independent of the gains
-// (the identified plant's errors are the fit's; tune's mismatch set draws them independently).
-TEST(TuneFirstGuess, TheEnvelopeFamilysValvePriorKeepsTheEdgesIndependent) {
-  const IdentifiedPlant id = test::synthetic_identified();
-  TuneTarget target;
-  target.control_rate_hz = 1000.0;
-  target.references = ReferenceFamily::kEnvelope;
-  const Scenario s = first_guess(builtin_scenario("cobem2019"), id, target);
-  EXPECT_EQ(s.controller.gp.basis, GpBasis::kValve);
-  EXPECT_EQ(s.controller.gp.basis_spool_share, 0.0);
-  EXPECT_GT(builtin_scenario("cobem2019-1khz-envelope").controller.gp.basis_spool_share, 0.0);
-}
-
 TEST(TuneFirstGuess, RejectsBadRates) {
   const IdentifiedPlant id = test::synthetic_identified();
   TuneTarget target;

@@ -8,9 +8,7 @@
 //     with omega_h = sqrt(a1) of the identified plant, lowered to the sensor's noise
 //     budget, held-input GP prior, sliding bandwidth 4 omega_h omega_o Tc;
 //   - for a family of references (--references envelope) envelope_scenario instead:
-//     the design of docs/envelope.md built on those rules (rate_design.hpp), but with the
-//     valve prior's edges independent of its gains (gp.basis_spool_share = 0): the identified
-//     plant's errors are the fit's, and the mismatch set tune scores on draws them independently.
+//     the design of docs/envelope.md built on those rules (rate_design.hpp).
 
 #include <string>
 
