@@ -124,11 +124,10 @@ Scenario envelope_scenario(const Scenario& base, const std::string& name, double
   c.gp.prior_mean = GpPriorMean::kZero;
   c.gp.basis = GpBasis::kValve;
   c.gp.basis_residual_gp = true;
-  c.gp.basis_edges_in_inverse = true;
+  c.gp.basis_edges_in_inverse = true;  // each branch's learned edge in the inverse (docs/envelope.md design item 8)
   c.gp.basis_noise_std = kEnvelopeBasisNoiseStd;
   c.gp.basis_prior_std = kEnvelopeBasisPriorStd;
   c.gp.basis_drift = kEnvelopeBasisDrift;
-  c.gp.basis_spool_share = kEnvelopeBasisSpoolShare;
   c.smc.lambda = kEnvelopeLambdaPerOmegaH * omega_h;
   c.smc.differentiate = DifferentiatedSignal::kTrackingError;
   c.differentiator.high_gain_bandwidth_rad_s = r * kEnvelopeObserverPerOmegaH * omega_h;

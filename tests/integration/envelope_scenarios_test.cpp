@@ -132,12 +132,13 @@ TEST(EnvelopeScenario, TheErrorScheduledGainsHalveTheNoiseFloor) {
 }
 
 // The mismatched plant's slowest cosine (30 s, 0.9 period) first moves left at 16.7 s, in the scored half: the
-// left edge, 20 % wider, never seen. With the spool's share of the prior (gp.basis_spool_share, valve_basis.hpp)
-// the basis predicts it from the right branch's wider edge and lower gain: the error 0.31 -> 0.20 um at 1 kHz.
+// left edge, 20 % wider, never seen. With the spool's share of the prior (gp.basis_spool_share, valve_basis.hpp;
+// an option, docs/envelope.md design item 7) the basis predicts it from the right branch's wider edge and lower
+// gain: the error 0.35 -> 0.20 um at 1 kHz.
 TEST(EnvelopeScenario, TheSpoolsShareOfThePriorPredictsABranchNotYetVisited) {
-  const Result shared = run("cobem2019-1khz-envelope", "smc-gp", join(cosine(0.03, 0.5), kMismatch));
-  const Result independent =
-      run("cobem2019-1khz-envelope", "smc-gp", join(join(cosine(0.03, 0.5), kMismatch), {"gp.basis_spool_share=0"}));
+  const Result shared =
+      run("cobem2019-1khz-envelope", "smc-gp", join(join(cosine(0.03, 0.5), kMismatch), {"gp.basis_spool_share=0.5"}));
+  const Result independent = run("cobem2019-1khz-envelope", "smc-gp", join(cosine(0.03, 0.5), kMismatch));
   ASSERT_FALSE(shared.diverged);
   EXPECT_LT(shared.steady_rms_m, 0.75 * independent.steady_rms_m) << "independent edges " << independent.steady_rms_m;
 }

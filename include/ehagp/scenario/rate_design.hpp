@@ -106,12 +106,6 @@ inline constexpr double kEnvelopeMinimumLayer = 0.01;
 inline constexpr double kEnvelopeBasisNoiseStd = 500.0;
 inline constexpr double kEnvelopeBasisPriorStd = 0.3;
 inline constexpr double kEnvelopeBasisDrift = 0.01;
-// Half of each valve gain's and edge's relative prior variance from the spool's gain (gp.basis_spool_share,
-// valve_basis.hpp): an agnostic split between what moves both sides (the drive's volts to stroke) and what moves
-// one (a port's width, a land's lap). Measured (docs/envelope.md, session 11): the mismatched plant at 1 kHz 10 -> 11
-// of 14 points >= 3x, 500 Hz 10 -> 13, 100 Hz 5 -> 8 (a branch first visited is predicted from the other);
-// on the Monte Carlo set's independent draws 0 diverged, medians of RMS/A -6 ... +18 % of 0.
-inline constexpr double kEnvelopeBasisSpoolShare = 0.5;
 // The gains scheduled on the error (controller.gain_floor, error_gain_schedule.hpp): down to 0.3 x lambda and omega_s
 // where the error stays within the sensor's noise std (full_gain_error_m = sqrt(q^2/12 + sigma^2)), the full gains
 // past it. Measured at 1 kHz (docs/envelope.md, session 10): the nominal plant's error 0.38-0.41 -> 0.14-0.20 um
