@@ -136,11 +136,6 @@ void ControllerParams::validate() const {
   if (gp.subsample < 1 || gp.subsample > kMaxLabelSubsample) {
     throw FieldError("gp.subsample", std::to_string(gp.subsample), ">= 1 and <= " + std::to_string(kMaxLabelSubsample));
   }
-  if (gp.basis_edges_in_inverse && gp.basis == GpBasis::kNone) {
-    throw FieldError("gp.basis_edges_in_inverse", "true", "false unless gp.basis = \"valve\"",
-                     "gp.basis_edges_in_inverse = true is not allowed with gp.basis = \"none\": the edges it puts "
-                     "in the dead-zone inverse are the valve basis's; set gp.basis = \"valve\" or leave it false");
-  }
   if (gp.basis != GpBasis::kNone) {
     if (smc.feedforward != FeedforwardKind::kModelInverse) {
       throw FieldError("gp.basis", "\"valve\"", "\"none\" unless controller.feedforward = \"model-inverse\"",

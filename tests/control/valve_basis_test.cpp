@@ -313,8 +313,8 @@ TEST(ValveBasis, TheBasisIsRefusedWithoutTheModelInverseNamingBothFields) {
   EXPECT_NO_THROW(p.validate());
   p.gp.basis_edges_in_inverse = true;
   EXPECT_NO_THROW(p.validate());
-  p.gp.basis = GpBasis::kNone;
-  test::expect_refused(p, "gp.basis_edges_in_inverse", "gp.basis = \"valve\"");
+  p.gp.basis = GpBasis::kNone;  // like every gp.basis_* field, read only with the basis
+  EXPECT_NO_THROW(p.validate());
 }
 
 }  // namespace

@@ -177,8 +177,8 @@ void visit_scenario_fields(Scenario& s, Visitor&& v) {
     "lower gains, wider edges), correlating them in the prior, in [0, 1) (0: independent)");
   v("gp", "basis_residual_gp", gp.basis_residual_gp, "true: the window GP learns what the basis misses (GPML 2.7) | false: the basis alone");
   v("gp", "basis_edges_in_inverse", gp.basis_edges_in_inverse,
-    "true: the dead-zone inverse jumps to each branch's learned edge (gp.basis = valve) | false: the basis's edge "
-    "error rides in d_hat on the reference's branch");
+    "true: the dead-zone inverse jumps to each branch's learned edge | false: the basis's edge error rides in d_hat "
+    "on the reference's branch (gp.basis = valve only)");
 }
 
 }  // namespace ehagp
