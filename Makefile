@@ -1,7 +1,7 @@
 # The README's two commands are `make demo` and `make test`; everything else is a helper.
 # No "Entering/Leaving directory" lines from the gmake that cmake --build runs.
 MAKEFLAGS += --no-print-directory
-.PHONY: deps configure build test install test-sanitize test-threads demo figures results experiments bench clean clean-out
+.PHONY: deps configure build test install build-sanitize test-sanitize build-threads test-threads build-fuzz fuzz lint demo figures results experiments bench clean clean-out
 
 deps:
 	@bash scripts/install_deps.sh
@@ -21,22 +21,30 @@ PREFIX ?= /usr/local
 install: build
 	@cmake --install build/release --prefix "$(PREFIX)"
 
-test-sanitize: deps
+# Each check's build alone is build-<check> (.ci/run starts them ahead of their steps: scripts/ci_prebuild.sh).
+build-sanitize: deps
 	@cmake --preset asan > /dev/null
 	@cmake --build --preset asan
+
+test-sanitize: build-sanitize
 	@ctest --preset asan
 
 # Under ThreadSanitizer: the sweep's thread pool (jobs 1, 2, 3; resume; shards; interruption),
 # SharedOnlineGp (concurrent predicts, add racing predicts), and the Python module built with
 # TSan, its OnlineGp shared by Python threads (libtsan preloaded into /usr/bin/python3).
-test-threads: deps
+build-threads: deps
 	@cmake --preset tsan > /dev/null
 	@cmake --build --preset tsan
+
+test-threads: build-threads
 	@TSAN_OPTIONS="halt_on_error=1 second_deadlock_stack=1" ctest --preset tsan
 	@LD_PRELOAD="$$(g++ -print-file-name=libtsan.so)" TSAN_OPTIONS="halt_on_error=1 second_deadlock_stack=1" \
 	  PYTHONPATH=build/tsan/python /usr/bin/python3 -m pytest -q -p no:cacheprovider python/tests/test_gp_threads.py
 
 # libFuzzer targets (clang, ASan + UBSan), FUZZ_SECONDS per target (default 60).
+build-fuzz: deps
+	@FUZZ_BUILD_ONLY=1 bash scripts/fuzz.sh
+
 fuzz: deps
 	@bash scripts/fuzz.sh
 

@@ -11,6 +11,7 @@
 #   FUZZ_PARALLEL=1 scripts/fuzz.sh             # one target at a time (default 2 at once)
 #   FUZZ_MERGE=1 scripts/fuzz.sh                # afterwards, merge the new coverage
 #                                               # into the committed fuzz/corpus/
+#   FUZZ_BUILD_ONLY=1 scripts/fuzz.sh           # build the targets, fuzz nothing (make build-fuzz)
 # A crash leaves its input in <build>/artifacts/<target>/: copy it to
 # fuzz/regressions/<target>/ (the GoogleTest fuzz_regression_test replays it).
 set -euo pipefail
@@ -26,6 +27,7 @@ echo "fuzz: building the targets in $build_dir" >&2
 cmake --preset fuzz -B "$build_dir" > "$build_dir.configure.log" 2>&1 || { cat "$build_dir.configure.log" >&2; exit 1; }
 # shellcheck disable=SC2086
 cmake --build "$build_dir" --target $targets -j "${FUZZ_JOBS:-2}"
+if [ "${FUZZ_BUILD_ONLY:-0}" = "1" ]; then exit 0; fi
 
 export ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=0}"
 export UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}"
