@@ -76,10 +76,36 @@ if(EHAGP_BUILD_TESTS)
   # (docs/reliability.md, "Sanitizers"). Target unit_tests builds every test that is not LONG.
   option(EHAGP_LONG_TESTS "Build and register the tests marked LONG (CTest label long)" ON)
   add_custom_target(unit_tests)
+  # The tests' common headers (GoogleTest's, the standard library's they use most) parsed once per
+  # tree into a precompiled header that every test target reuses: about 1 s less per test unit
+  # (0.74x at -O3, 0.83x in the asan tree), for cold builds such as CI's. Off by default when a
+  # compiler launcher is set (ccache: without sloppiness settings it cannot cache a unit that uses
+  # a precompiled header, so warm rebuilds would lose more than this gains).
+  if(CMAKE_CXX_COMPILER_LAUNCHER)
+    set(ehagp_test_pch_default OFF)
+  else()
+    set(ehagp_test_pch_default ON)
+  endif()
+  option(EHAGP_TEST_PCH "Precompile the tests' common headers once (target ehagp_test_pch)" ${ehagp_test_pch_default})
+  if(EHAGP_TEST_PCH)
+    file(CONFIGURE OUTPUT ${CMAKE_BINARY_DIR}/ehagp_test_pch.cpp CONTENT "int main() { return 0; }\n")  # written when changed
+    add_executable(ehagp_test_pch EXCLUDE_FROM_ALL ${CMAKE_BINARY_DIR}/ehagp_test_pch.cpp)
+    target_link_libraries(ehagp_test_pch PRIVATE GTest::gtest)
+    set_target_properties(ehagp_test_pch PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/CMakeFiles)  # not a program of bin/
+    target_precompile_headers(ehagp_test_pch PRIVATE <gtest/gtest.h> <algorithm> <cmath> <filesystem> <fstream>
+                                                     <numbers> <random> <sstream> <string> <vector>)
+  endif()
+  # ehagp_use_test_pch(<target>): a test target's units start with those headers.
+  function(ehagp_use_test_pch target)
+    if(EHAGP_TEST_PCH)
+      target_precompile_headers(${target} REUSE_FROM ehagp_test_pch)
+    endif()
+  endfunction()
   function(ehagp_add_test name)
     cmake_parse_arguments(PARSE_ARGV 1 arg "LONG" "" "")
     add_executable(${name} ${arg_UNPARSED_ARGUMENTS})
     target_link_libraries(${name} PRIVATE GTest::gtest GTest::gtest_main)
+    ehagp_use_test_pch(${name})
     target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)  # tests/support/
     target_compile_definitions(${name} PRIVATE
       EHAGP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

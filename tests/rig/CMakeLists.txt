@@ -26,6 +26,7 @@ if(EHAGP_BUILD_EXAMPLES AND EHAGP_LONG_TESTS)
       EHAGP_CLI_PATH="${CMAKE_BINARY_DIR}/bin/ehagp" EHAGP_RIG_LOOP_PATH="${CMAKE_BINARY_DIR}/bin/rig_loop"
       EHAGP_RIG_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data" EHAGP_DAQ_PEER_PATH="${CMAKE_BINARY_DIR}/bin/daq_peer")
     add_dependencies(${name} ehagp_cli rig_loop daq_peer)
+    ehagp_use_test_pch(${name})
     gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120 RUN_SERIAL TRUE LABELS long)
   endforeach()
 endif()
