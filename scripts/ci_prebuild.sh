@@ -9,7 +9,7 @@
 #
 #   scripts/ci_prebuild.sh sanitize fuzz threads
 set -uo pipefail
-cd "$(dirname "$0")/.."
+cd "$(dirname "$0")/.." || exit 1
 
 dir=build/ci-prebuild
 mkdir -p "$dir"
@@ -21,7 +21,7 @@ for check in "$@"; do
   setsid chrt --idle 0 make "build-$check" > "$dir/$check.log" 2>&1 &
   child=$!
   echo "$child" > "$dir/$check.pid"
-  if wait "$child"; then result=done; else result=failed; fi
+  if wait "$child"; then result="done"; else result="failed"; fi
   child=""
   echo "ci_prebuild: make build-$check $result after $(( $(date +%s) - start )) s" >> "$dir/$check.log"
   touch "$dir/$check.$result"
