@@ -231,7 +231,8 @@ SmcController::SmcController(const ControllerParams& params, const TrajectoryPar
       }
       valve_basis_.emplace(params_.nominal);
       const std::array<double, kValveBasisSize> prior_mean{};
-      const std::array<double, kValveBasisSize * kValveBasisSize> prior_cov = valve_prior_covariance(params_.nominal, g.basis_prior_std, g.basis_spool_share);
+      const std::array<double, kValveBasisSize * kValveBasisSize> prior_cov =
+          valve_prior_covariance(params_.nominal, g.basis_prior_std, g.basis_spool_share);
       const BasisRegression regression(kValveBasisSize, prior_mean, prior_cov, g.basis_noise_std,
                                        g.basis_drift * std::sqrt(control_period_s));  // per pair: one per tick
       auto basis = std::make_unique<BasisCompensator>(regression, std::move(gp));

@@ -56,6 +56,15 @@ std::vector<std::string> join(std::vector<std::string> a, const std::vector<std:
   return a;
 }
 
+// The 1 kHz envelope design's smc-gp at a grid point (its --set's), and the same with one more field changed.
+struct ShippedAndChanged {
+  Result shipped;
+  Result changed;
+};
+ShippedAndChanged shipped_and_changed(const std::vector<std::string>& point, const std::string& change) {
+  return {run("cobem2019-1khz-envelope", "smc-gp", point), run("cobem2019-1khz-envelope", "smc-gp", join(point, {change}))};
+}
+
 TEST(EnvelopeScenario, LearnsTheMismatchedValveAt1Hz) {
   const double amplitude = 0.5 * 19.8e-3 / (2.0 * std::numbers::pi);
   const Result gp = run("cobem2019-1khz-envelope", "smc-gp", join(cosine(1.0, 0.5), kMismatch));
@@ -120,13 +129,10 @@ TEST(EnvelopeScenario, TheLabelsObserverLetsThe500HzLawLearnAt10Hz) {
 // 0.3 Hz, session 10), and return in full where the model is wrong and the reference fast (the mismatched
 // plant at 3 Hz: within 1.1x of the fixed gains).
 TEST(EnvelopeScenario, TheErrorScheduledGainsHalveTheNoiseFloor) {
-  const Result scheduled = run("cobem2019-1khz-envelope", "smc-gp", cosine(0.3, 0.1));
-  const Result fixed = run("cobem2019-1khz-envelope", "smc-gp", join(cosine(0.3, 0.1), {"controller.gain_floor=1"}));
+  const auto [scheduled, fixed] = shipped_and_changed(cosine(0.3, 0.1), "controller.gain_floor=1");
   ASSERT_FALSE(scheduled.diverged);
   EXPECT_LT(scheduled.steady_rms_m, 0.5 * fixed.steady_rms_m) << "fixed gains " << fixed.steady_rms_m << " m";
-  const Result fast = run("cobem2019-1khz-envelope", "smc-gp", join(cosine(3.0, 0.1), kMismatch));
-  const Result fast_fixed =
-      run("cobem2019-1khz-envelope", "smc-gp", join(join(cosine(3.0, 0.1), kMismatch), {"controller.gain_floor=1"}));
+  const auto [fast, fast_fixed] = shipped_and_changed(join(cosine(3.0, 0.1), kMismatch), "controller.gain_floor=1");
   ASSERT_FALSE(fast.diverged);
   EXPECT_LT(fast.steady_rms_m, 1.1 * fast_fixed.steady_rms_m) << "fixed gains " << fast_fixed.steady_rms_m << " m";
 }
@@ -136,9 +142,7 @@ TEST(EnvelopeScenario, TheErrorScheduledGainsHalveTheNoiseFloor) {
 // an option, docs/envelope.md design item 7) the basis predicts it from the right branch's wider edge and lower
 // gain: the error 0.35 -> 0.20 um at 1 kHz.
 TEST(EnvelopeScenario, TheSpoolsShareOfThePriorPredictsABranchNotYetVisited) {
-  const Result shared =
-      run("cobem2019-1khz-envelope", "smc-gp", join(join(cosine(0.03, 0.5), kMismatch), {"gp.basis_spool_share=0.5"}));
-  const Result independent = run("cobem2019-1khz-envelope", "smc-gp", join(cosine(0.03, 0.5), kMismatch));
+  const auto [independent, shared] = shipped_and_changed(join(cosine(0.03, 0.5), kMismatch), "gp.basis_spool_share=0.5");
   ASSERT_FALSE(shared.diverged);
   EXPECT_LT(shared.steady_rms_m, 0.75 * independent.steady_rms_m) << "independent edges " << independent.steady_rms_m;
 }
@@ -148,9 +152,7 @@ TEST(EnvelopeScenario, TheSpoolsShareOfThePriorPredictsABranchNotYetVisited) {
 // inverse the 1 Hz/10 % cosine is 2.61 -> 0.48 um at 1 kHz.
 TEST(EnvelopeScenario, TheLearnedEdgesInTheInverseTrackADeadZoneNarrowerThanTheModels) {
   const std::vector<std::string> narrow{"plant.deadzone_left_V=-0.88", "plant.deadzone_right_V=0.72"};
-  const Result learned = run("cobem2019-1khz-envelope", "smc-gp", join(cosine(1.0, 0.1), narrow));
-  const Result model =
-      run("cobem2019-1khz-envelope", "smc-gp", join(join(cosine(1.0, 0.1), narrow), {"gp.basis_edges_in_inverse=false"}));
+  const auto [learned, model] = shipped_and_changed(join(cosine(1.0, 0.1), narrow), "gp.basis_edges_in_inverse=false");
   ASSERT_FALSE(learned.diverged);
   EXPECT_LT(learned.steady_rms_m, 0.4 * model.steady_rms_m) << "the model's edges " << model.steady_rms_m << " m";
 }

@@ -173,8 +173,8 @@ class MetricsAccumulator final : public TickSink {
   std::uint64_t estimated_ = 0;   // rows with a finite d_hat - d_true (a law with a compensator)
   std::uint64_t with_kappa_ = 0;  // rows with a switching gain
   std::uint64_t steady_kappa_ = 0;   // second-half rows with a switching gain
-  std::uint64_t judged_ = 0;         // second-half rows with a label and a previous kappa
-  std::uint64_t kappa_covered_ = 0;  // of those, |label - previous d_hat| <= previous kappa
+  std::uint64_t judged_ = 0;         // second-half rows with a label and a previous bound
+  std::uint64_t kappa_covered_ = 0;  // of those, |label - previous d_hat| <= previous bound (kappa - eta)
   double sum_kappa_steady_ = 0.0;
   double prev_d_hat_ = std::numeric_limits<double>::quiet_NaN(), prev_bound_ = std::numeric_limits<double>::quiet_NaN();
   double sum_e2_ = 0.0, sum_e2_late_ = 0.0, sum_e2_steady_ = 0.0, sum_u2_ = 0.0, sum_dd2_ = 0.0;
