@@ -15,7 +15,9 @@ last batches end at most that far apart, and the tail is not a round trip per
 run or two). 2 000 runs of 1 ms on two threads went in 52 tasks (a quarter of
 the share, no least size: the last 15 of 1 to 5 runs) and now go in about 20,
 with a third less of the driver's CPU (docs/benchmarks.md, round four).
-A worker runs a whole batch in one call into C++ (SweepPlan.run_batch: one thread handoff per batch).
+A worker runs a whole batch in one call into C++ (SweepPlan.run_batch: one thread handoff per batch), whose
+rows come back packed in one bytes object (not 31 str a row to make, pickle and unpickle), recorded by
+SweepJournal.record_batch.
 At most three batches per worker thread are in flight (one running, two queued,
 so a slow round trip to the driver leaves no worker idle), so a long plan does
 not sit in the scheduler; each result comes back with its completion
@@ -28,6 +30,7 @@ summary.json, through the same C++ code as the CLI.
 
 from __future__ import annotations
 
+import array
 import functools
 import math
 import time
@@ -52,15 +55,22 @@ THROUGHPUT_SETTINGS = {
 }
 
 
+# Dask's client records for its dashboard the source of the code that calls each submit: inspect.getsource of the
+# first frame outside dask and distributed, here the submit() below, which tells a dashboard's reader nothing. It
+# cost ~35 ms before a process's first task could go (inspect scanned all ~1 000 modules once) and ~0.1 ms a task
+# after it (docs/benchmarks.md, round eight). Matching every module, it records "<Code not available>" at once.
+NO_SUBMITTING_CODE = {"distributed.diagnostics.computations.ignore-modules": [".*"]}
+
+
 @functools.lru_cache(maxsize=8)
 def _plan(key):
     text, source, base_dir, sets, shard = key
     return _ehagp.SweepPlan(text, source, base_dir, list(sets), shard)
 
 
-def _run_batch(key, positions: list[int], keep_logs_dir: str) -> tuple[list[str], float]:
-    """On a worker: the runs.csv rows of those runs of the plan (one call into C++ for the whole batch; an
-    interruption keeps the rows finished before it), and the seconds they took."""
+def _run_batch(key, positions: array.array, keep_logs_dir: str) -> tuple[bytes, float]:
+    """On a worker: the runs.csv rows of those runs of the plan, packed in one bytes object (one call into C++
+    for the whole batch; an interruption keeps the rows finished before it), and the seconds they took."""
     plan = _plan(key)
     start = time.perf_counter()
     rows = plan.run_batch(positions, keep_logs_dir)
@@ -97,6 +107,7 @@ class _Batcher:
 
 
 def run_on_dask(key, plan, out_dir: str, client, keep_logs: bool, progress) -> dict:
+    import dask
     from distributed import as_completed
 
     journal = _ehagp.SweepJournal(plan, out_dir)
@@ -106,7 +117,7 @@ def run_on_dask(key, plan, out_dir: str, client, keep_logs: bool, progress) -> d
     batcher = _Batcher(pending, threads)
     start = time.monotonic()
     order = {}  # future -> its batch's number, in the plan's order
-    arrived = {}  # batch number -> rows, until every earlier batch has arrived
+    arrived = {}  # batch number -> its packed rows, until every earlier batch has arrived
     written = 0  # batches recorded so far (all of 0 .. written - 1)
     done_runs = 0
     submitted = 0
@@ -116,7 +127,9 @@ def run_on_dask(key, plan, out_dir: str, client, keep_logs: bool, progress) -> d
         batch = batcher.take()
         if not batch:
             return None
-        future = client.submit(_run_batch, key, batch, logs_dir, pure=False)
+        # The positions as one array: Dask walks a list's every element on both sides to look for futures in it.
+        with dask.config.set(NO_SUBMITTING_CODE):
+            future = client.submit(_run_batch, key, array.array("Q", batch), logs_dir, pure=False)
         order[future] = (submitted, len(batch))
         submitted += 1
         return future
@@ -129,8 +142,7 @@ def run_on_dask(key, plan, out_dir: str, client, keep_logs: bool, progress) -> d
             batcher.measured(size, seconds)
             arrived[number] = rows
             while written in arrived:
-                for row in arrived.pop(written):
-                    journal.record(row)
+                journal.record_batch(arrived.pop(written))
                 written += 1
             done_runs += size
             if progress is not None:
@@ -141,8 +153,7 @@ def run_on_dask(key, plan, out_dir: str, client, keep_logs: bool, progress) -> d
     except BaseException:
         client.cancel(list(order))
         for number in sorted(arrived):  # rows that came back out of order are kept too; a rerun resumes
-            for row in arrived[number]:
-                journal.record(row)
+            journal.record_batch(arrived[number])
         raise
     report = journal.finish()
     report["ran"] = len(report["rows"]) - journal.resumed

@@ -6,6 +6,7 @@
 #include <filesystem>
 
 #include "bindings.hpp"
+#include "packed_rows.hpp"
 #include "ehagp/sweep/progress.hpp"
 #include "ehagp/sweep/sweep_journal.hpp"
 #include "ehagp/sweep/sweep_runner.hpp"
@@ -54,20 +55,21 @@ void bind_sweep(py::module_& m) {
              for (const std::size_t k : positions) static_cast<void>(p.runs().at(k));  // IndexError before any run
              // The whole batch on one worker thread: one handoff per batch, not per run (a Dask task runs
              // hundreds of 1 ms runs; a thread start and join per run was most of its overhead).
-             return call_interruptible([&](const std::atomic<bool>* stop) {
-               std::vector<std::vector<std::string>> rows;
-               rows.reserve(positions.size());
+             const std::string packed = call_interruptible([&](const std::atomic<bool>* stop) {
+               std::string out;
                for (const std::size_t k : positions) {
-                 std::vector<std::string> row = run_planned(p.spec(), p.runs()[k], keep_logs_dir, stop);
+                 const std::vector<std::string> row = run_planned(p.spec(), p.runs()[k], keep_logs_dir, stop);
                  if (row.empty()) break;  // interrupted: the runs before it are kept
-                 rows.push_back(std::move(row));
+                 append_row(out, row);
                }
-               return rows;
+               return out;
              });
+             return py::bytes(packed);
            },
            py::arg("positions"), py::arg("keep_logs_dir") = "",
-           "The runs.csv rows of the runs at `positions` of this shard's plan, in that order; on an interruption "
-           "the rows of the runs finished before it.");
+           "The runs.csv rows of the runs at `positions` of this shard's plan, in that order, packed in one bytes "
+           "object (python/src/packed_rows.hpp; SweepJournal.record_batch records them); on an interruption the "
+           "rows of the runs finished before it.");
 
   py::class_<SweepJournal>(m, "SweepJournal")
       .def(py::init([](const SweepPlan& p, const std::string& out_dir) {
@@ -84,7 +86,14 @@ void bind_sweep(py::module_& m) {
                              })
       .def_property_readonly("resumed", &SweepJournal::resumed)
       .def_property_readonly("dropped_torn_line", &SweepJournal::dropped_torn_line)
-      .def("record", &SweepJournal::record, py::arg("row"))
+      .def(
+          "record_batch",
+          [](SweepJournal& j, const py::bytes& packed) {
+            const std::vector<std::vector<std::string>> rows = unpack_rows(std::string_view(packed));
+            for (const std::vector<std::string>& row : rows) j.record(row);
+            return rows.size();
+          },
+          py::arg("packed"), "Records each row of SweepPlan.run_batch's bytes, in order; returns how many.")
       .def("finish", [](SweepJournal& j) {
         const RunsTable& table = j.finish();
         return report_dict(table, j.summary());

@@ -1,9 +1,12 @@
 """ehagp.sweep equals `ehagp sweep`: on this machine's threads, and on a Dask
 LocalCluster of 2 worker processes (loopback only), row for row; resumable."""
 
+import array
 import csv
 import json
+import re
 import shutil
+import struct
 
 import pytest
 
@@ -140,6 +143,10 @@ def test_dask_batches_the_runs_and_streams_rows_in_the_plans_order(tmp_path, spe
         on_workers = client.run(lambda: {k: dask.config.get(k) for k in settings})
         assert list(on_workers.values()) == [settings, settings]
         r = ehagp.sweep(spec, client=client, out=out, progress=progress)
+        # Dask records the code that submits each task for its dashboard (inspect.getsource: ~35 ms on a process's
+        # first task); for ehagp's own submit it records none (_dask_sweep.NO_SUBMITTING_CODE).
+        codes = client.run_on_scheduler(lambda dask_scheduler: [sorted(c.code) for c in dask_scheduler.computations])
+        assert codes and all(c == ["<Code not available>"] for c in codes), codes
     assert r.ran == RUNS
     assert_same_as_cli(out, cli_out)
     steps = [b[0] - a[0] for a, b in zip([(0, [])] + seen, seen)]
@@ -148,3 +155,75 @@ def test_dask_batches_the_runs_and_streams_rows_in_the_plans_order(tmp_path, spe
     for _, indices in seen:
         assert indices == list(range(len(indices))), indices  # a prefix of the plan, in order
 
+
+
+def pack(rows):
+    """The packed form of run_batch and record_batch written from its description (python/src/packed_rows.hpp):
+    per row its field count, per field its byte length and its bytes, counts and lengths little-endian uint32."""
+    out = bytearray()
+    for row in rows:
+        out += struct.pack("<I", len(row))
+        for field in row:
+            data = field.encode()
+            out += struct.pack("<I", len(data)) + data
+    return bytes(out)
+
+
+def unpack(packed):
+    rows, at = [], 0
+    while at < len(packed):
+        (fields,), at = struct.unpack_from("<I", packed, at), at + 4
+        row = []
+        for _ in range(fields):
+            (length,), at = struct.unpack_from("<I", packed, at), at + 4
+            row.append(packed[at:at + length].decode())
+            at += length
+        rows.append(row)
+    return rows
+
+
+def small_plan(spec):
+    text = spec.read_bytes()
+    return ehagp._ehagp.SweepPlan(text, str(spec), str(spec.parent), [], "1/1")
+
+
+def test_run_batch_packs_the_cli_rows(spec_and_cli_out):
+    """A Dask task's rows travel as one bytes object; decoded by the description, they are the CLI's rows."""
+    spec, cli_out = spec_and_cli_out
+    plan = small_plan(spec)
+    packed = plan.run_batch(array.array("Q", [3, 0, 7]))  # any sequence of positions, in that order
+    assert isinstance(packed, bytes)
+    with open(cli_out / "runs.csv", newline="") as f:
+        by_index = {int(r[0]): r for r in list(csv.reader(f))[1:]}
+    wall = plan.header.index("wall_time_s")
+    got = unpack(packed)
+    assert [r[:wall] + r[wall + 1:] for r in got] == [by_index[k][:wall] + by_index[k][wall + 1:] for k in (3, 0, 7)]
+
+
+def test_record_batch_writes_each_packed_field_as_it_is(tmp_path, spec_and_cli_out):
+    spec, _ = spec_and_cli_out
+    plan = small_plan(spec)
+    width = len(plan.header)
+    odd = ["a,b", 'say "x"', "two\nlines", "", "µ-Δ ✓"]
+    rows = [[str(k)] + odd + ["f%d" % j for j in range(width - 1 - len(odd))] for k in (5, 2)]
+    journal = ehagp._ehagp.SweepJournal(plan, str(tmp_path / "j"))
+    assert journal.record_batch(pack(rows)) == 2
+    del journal  # releases the folder's lock
+    with open(tmp_path / "j" / "runs.csv", newline="") as f:
+        assert list(csv.reader(f))[1:] == rows  # in the order recorded, every byte of every field
+
+
+def test_record_batch_refuses_bytes_that_end_early_and_records_nothing(tmp_path, spec_and_cli_out):
+    spec, _ = spec_and_cli_out
+    plan = small_plan(spec)
+    good = pack([["0"] + ["x"] * (len(plan.header) - 1)])
+    journal = ehagp._ehagp.SweepJournal(plan, str(tmp_path / "j"))
+    last = f"field {len(plan.header) - 1} of row 0 runs past"
+    for cut, where in ((len(good) + 2, "row 1 (its field count)"), (len(good) - 1, last)):
+        with pytest.raises(ValueError, match=re.escape(where)) as e:
+            journal.record_batch((good + good)[:cut])
+        assert "SweepPlan.run_batch's bytes unchanged" in str(e.value)
+    with pytest.raises(ValueError, match=re.escape("row 0 (its field length)")):
+        journal.record_batch(struct.pack("<I", 2))
+    del journal
+    assert (tmp_path / "j" / "runs.csv").read_text().count("\n") == 1  # the header only: nothing recorded
