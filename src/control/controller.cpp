@@ -51,6 +51,14 @@ void SmcParams::validate() const {
   require_non_negative("controller.u_max_V", u_max_V);
   require_positive("controller.sliding_bandwidth_rad_s", sliding_bandwidth_rad_s);
   require_non_negative("controller.deadzone_blend_m_s3", deadzone_blend_m_s3);
+  require_non_negative("controller.deadzone_hold_margin_V", deadzone_hold_margin_V);
+  if (deadzone_hold_margin_V > 0.0 && deadzone_blend_m_s3 > 0.0) {
+    throw FieldError("controller.deadzone_hold_margin_V", shortest_double(deadzone_hold_margin_V),
+                     "0 with controller.deadzone_blend_m_s3 > 0",
+                     "controller.deadzone_hold_margin_V = " + shortest_double(deadzone_hold_margin_V) +
+                         " is not allowed with controller.deadzone_blend_m_s3 = " + shortest_double(deadzone_blend_m_s3) +
+                         ": the hold margin keeps a branch of the exact inverse, which the blend replaces; set one of them");
+  }
   require_non_negative("controller.feedforward_lead_ticks", feedforward_lead_ticks);
   require_in_range("controller.coverage", coverage, 0.5, 0.9999);
   require_positive("controller.conformal_step", conformal_step);
@@ -193,7 +201,7 @@ SmcController::SmcController(const ControllerParams& params, const TrajectoryPar
   require_positive("control period", control_period_s);
   b_hat_ = params_.smc.b_hat;
   if (params_.smc.feedforward == FeedforwardKind::kModelInverse) {
-    feedforward_.emplace(params_.nominal, params_.smc.deadzone_blend_m_s3);
+    feedforward_.emplace(params_.nominal, params_.smc.deadzone_blend_m_s3, params_.smc.deadzone_hold_margin_V);
   }
   if (params_.nominal_model || feedforward_) {
     const DerivedQuantities q = derived_quantities(params_.nominal);
@@ -410,9 +418,10 @@ ControlOutput SmcController::step(const TickInput& in) noexcept {
                               ? in.oracle_residual  // d* at the reference (SimulatedController)
                               : oracle_jerk - model_f_hat(fh, u_prev_, gains) - b_hat_ * u_prev_;
   if (kind == CompensatorKind::kOracle && !std::isfinite(oracle_d)) out.flags |= kFlagNoOracle;
+  const double r_hat = out.ref.jerk - fh;  // the reference's own demand x_d''' - f_hat(x_d)
   std::array<double, kValveBasisSize> h{};
-  if (valve_basis_) {  // gp.basis = valve: h of this tick (valve_basis.hpp), r_hat = x_d''' - f_hat(x_d)
-    h = (*valve_basis_)(ff_ref, out.ref.jerk - fh, gains);
+  if (valve_basis_) {  // gp.basis = valve: h of this tick (valve_basis.hpp)
+    h = (*valve_basis_)(ff_ref, r_hat, gains);
     compensator_->set_basis(h);
   }
   const DisturbanceEstimate est = compensator_->estimate(features, oracle_d);
@@ -443,6 +452,7 @@ ControlOutput SmcController::step(const TickInput& in) noexcept {
   // The feedback part of w, for the feedback-error label: on the label's own observer's errors if it has one.
   const std::array<double, 3> label_e = label_differentiator_ ? label_errors(out.ref) : std::array{e, e_dot, e_ddot};
   const double feedback = feedback_of(label_e, diag.kappa, diag.phi, g);
+  const int reference_branch = r_hat > 0.0 ? 1 : (r_hat < 0.0 ? -1 : 0);  // the branch the hold margin keeps
   double u = 0.0;
   if (basis_edges_ != nullptr) {
     // gp.basis_edges_in_inverse: d_hat carries the basis's edge error on r_hat's branch (h[1] or h[3]); without it
@@ -451,9 +461,9 @@ ControlOutput SmcController::step(const TickInput& in) noexcept {
     // own learned edge instead of carrying this one's error over (docs/envelope.md design item 8).
     const std::span<const double> beta = basis_edges_->coefficients();
     const double v = w + h[1] * beta[1] + h[3] * beta[3];
-    u = feedforward_->inverse(v, gains, ModelFeedforward::EdgeShift{beta[3], beta[1]});
+    u = feedforward_->inverse(v, gains, ModelFeedforward::EdgeShift{beta[3], beta[1]}, reference_branch);
   } else {
-    u = feedforward_ ? feedforward_->inverse(w, gains) : w / b_hat_;
+    u = feedforward_ ? feedforward_->inverse(w, gains, ModelFeedforward::EdgeShift{}, reference_branch) : w / b_hat_;
   }
   if (p.u_max_V > 0.0 && std::abs(u) > p.u_max_V) {
     u = std::copysign(p.u_max_V, u);

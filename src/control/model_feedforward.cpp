@@ -5,7 +5,7 @@
 
 namespace ehagp {
 
-ModelFeedforward::ModelFeedforward(const EhaParams& nominal, double blend_width_m_s3)
+ModelFeedforward::ModelFeedforward(const EhaParams& nominal, double blend_width_m_s3, double hold_margin_V)
     : a_(linear_coefficients(nominal)),
       flow_gain_(flow_gain(nominal)),
       k_left_(nominal.valve_gain_left_m_V),
@@ -16,7 +16,8 @@ ModelFeedforward::ModelFeedforward(const EhaParams& nominal, double blend_width_
       mass_(nominal.load_mass_kg / (nominal.piston_area_m2 * nominal.fluid_density_kg_m3)),
       damping_(nominal.load_damping_Ns_m / (nominal.piston_area_m2 * nominal.fluid_density_kg_m3)),
       stiffness_(nominal.load_stiffness_N_m / (nominal.piston_area_m2 * nominal.fluid_density_kg_m3)),
-      blend_(blend_width_m_s3) {}
+      blend_(blend_width_m_s3),
+      hold_margin_(hold_margin_V) {}
 
 ModelFeedforward::Gains ModelFeedforward::gains(const ReferenceSample& ref) const noexcept {
   // PL / rho at the reference; eq. (3)'s bracket for each sign of the spool, clamped at 0 as the plant does.
@@ -37,10 +38,13 @@ double ModelFeedforward::input_term(double u, const Gains& g) const noexcept {
 
 double ModelFeedforward::inverse(double w, const Gains& g) const noexcept { return inverse(w, g, EdgeShift{}); }
 
-double ModelFeedforward::inverse(double w, const Gains& g, EdgeShift shift) const noexcept {
+double ModelFeedforward::inverse(double w, const Gains& g, EdgeShift shift, int reference_branch) const noexcept {
   const double left = delta_left_ + shift.left;  // + 0.0: the model's edges to the bit
   const double right = delta_right_ + shift.right;
   if (blend_ <= 0.0) {  // the exact inverse; w = 0 (or no gain left) closes the spool in the dead zone's middle
+    // The hold margin: on the reference's branch down to m inside its edge (a margin of 0 changes nothing).
+    if (reference_branch > 0 && g.right > 0.0 && w > -hold_margin_ * g.right) return right + w / g.right;
+    if (reference_branch < 0 && g.left > 0.0 && w < hold_margin_ * g.left) return left + w / g.left;
     if (w > 0.0 && g.right > 0.0) return right + w / g.right;
     if (w < 0.0 && g.left > 0.0) return left + w / g.left;
     return 0.5 * (left + right);

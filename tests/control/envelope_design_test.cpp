@@ -67,6 +67,46 @@ TEST(ModelFeedforward, ShiftedEdgesInvertThePlantWithThoseEdges) {
   }
 }
 
+// The hold margin (controller.deadzone_hold_margin_V): on a valve whose edges lie up to the margin inside the
+// model's, a small demand against the reference's branch leaves the valve on that branch (the true valve still
+// opens that way or closes) where the exact inverse jumps past the other true edge and reverses the flow (a relay).
+TEST(ModelFeedforward, TheHoldMarginKeepsTheReferencesBranchThroughANarrowerDeadZone) {
+  const EhaParams p;
+  const double m = 0.1;
+  const ModelFeedforward exact(p, 0.0);
+  const ModelFeedforward held(p, 0.0, m);
+  EhaParams q = p;  // edges 0.06 V inside the model's on both sides
+  q.deadzone_left_V += 0.06;
+  q.deadzone_right_V -= 0.06;
+  const EhaPlant plant(q);
+  const ModelFeedforward::EdgeShift none{};
+  for (const ReferenceSample& r : {reference(0.0, 0.0, 0.0, 0.0), reference(0.05, 0.0, 0.0, 0.0), reference(-0.03, 0.0, 0.0, 0.0)}) {
+    const ModelFeedforward::Gains g = held.gains(r);
+    const State x(r.position, r.velocity, r.acceleration);
+    const double flow_at_rest = plant.jerk(x, 0.5 * (q.deadzone_left_V + q.deadzone_right_V));  // valve closed
+    for (double share : {0.05, 0.3, 0.59, 0.9}) {
+      const double w_right = -share * m * g.right;  // a demand against the right branch, within the margin
+      const double u_held = held.inverse(w_right, g, none, +1);
+      EXPECT_GE(u_held, p.deadzone_right_V - m);
+      EXPECT_GE(plant.jerk(x, u_held), flow_at_rest) << "share " << share;     // on the right branch or closed
+      EXPECT_LT(plant.jerk(x, exact.inverse(w_right, g)), flow_at_rest);    // the exact inverse reverses it
+      const double w_left = share * m * g.left;
+      const double u_left = held.inverse(w_left, g, none, -1);
+      EXPECT_LE(u_left, p.deadzone_left_V + m);
+      EXPECT_LE(plant.jerk(x, u_left), flow_at_rest) << "share " << share;
+      EXPECT_GT(plant.jerk(x, exact.inverse(w_left, g)), flow_at_rest);
+    }
+    for (double w : {-3000.0, -1.5 * m * g.right, -1.0, 0.0, 1.0, 1.5 * m * g.left, 2500.0}) {
+      // No reference branch, or a demand beyond the margin or with the branch: the exact inverse, bit for bit.
+      EXPECT_EQ(held.inverse(w, g, none, 0), exact.inverse(w, g)) << "w = " << w;
+      if (w <= -m * g.right || w > 0.0) EXPECT_EQ(held.inverse(w, g, none, +1), exact.inverse(w, g)) << "w = " << w;
+      if (w >= m * g.left || w < 0.0) EXPECT_EQ(held.inverse(w, g, none, -1), exact.inverse(w, g)) << "w = " << w;
+      EXPECT_EQ(exact.inverse(w, g, none, +1), exact.inverse(w, g));  // a margin of 0 changes nothing
+      EXPECT_EQ(exact.inverse(w, g, none, -1), exact.inverse(w, g));
+    }
+  }
+}
+
 TEST(ModelFeedforward, BlendIsContinuousAndMonotone) {
   const EhaParams p;
   const double w0 = 20.0;
@@ -149,6 +189,18 @@ TEST(EnvelopeOptions, ConflictsAndRangesAreNamed) {
   EXPECT_THROW(p.validate(), FieldError);
   p.smc.conformal_step = 0.01;
   p.smc.deadzone_blend_m_s3 = -1.0;
+  EXPECT_THROW(p.validate(), FieldError);
+  p.smc.deadzone_blend_m_s3 = 10.0;
+  p.smc.deadzone_hold_margin_V = 0.1;  // the margin keeps a branch of the exact inverse, which the blend replaces
+  try {
+    p.validate();
+    ADD_FAILURE() << "a hold margin with a blend";
+  } catch (const FieldError& e) {
+    EXPECT_EQ(e.field(), "controller.deadzone_hold_margin_V");
+  }
+  p.smc.deadzone_blend_m_s3 = 0.0;
+  EXPECT_NO_THROW(p.validate());
+  p.smc.deadzone_hold_margin_V = -0.1;
   EXPECT_THROW(p.validate(), FieldError);
 }
 

@@ -157,6 +157,19 @@ TEST(EnvelopeScenario, TheLearnedEdgesInTheInverseTrackADeadZoneNarrowerThanTheM
   EXPECT_LT(learned.steady_rms_m, 0.4 * model.steady_rms_m) << "the model's edges " << model.steady_rms_m << " m";
 }
 
+// The same narrower dead zone at a hold: the sensor's noise turns the demand's sign, and each jump to the other
+// branch's edge lands past its true edge, a relay (the 10 mm step's hold 3.1 um, behind the tuned baseline's 2.0).
+// The hold margin keeps the reference's branch through the edge instead (docs/envelope.md design item 9): 0.21 um.
+TEST(EnvelopeScenario, TheHoldMarginStopsTheRelayOfADeadZoneNarrowerThanTheModels) {
+  const std::vector<std::string> narrow_step{"plant.deadzone_left_V=-0.88", "plant.deadzone_right_V=0.72",
+                                             "trajectory.kind=step",        "trajectory.amplitude_m=0.01",
+                                             "trajectory.offset_m=0",       "trajectory.start_time_s=1",
+                                             "trajectory.rise_time_s=2.5",  "simulation.duration_s=6"};
+  const auto [held, jumping] = shipped_and_changed(narrow_step, "controller.deadzone_hold_margin_V=0");
+  ASSERT_FALSE(held.diverged);
+  EXPECT_LT(held.steady_rms_m, 0.25 * jumping.steady_rms_m) << "without the margin " << jumping.steady_rms_m << " m";
+}
+
 TEST(EnvelopeScenario, TracksTheNominalPlantWithinTwoPercent) {
   for (double f : {0.03, 0.3, 1.0}) {
     const double amplitude = 0.1 * 19.8e-3 / (2.0 * std::numbers::pi * f);

@@ -11,7 +11,11 @@
 //
 // The law asks for a jerk w (the numerator of eq. 12) and applies u = B^-1(w); inside
 // |w| < w_0 the inverse blends linearly from delta_l to delta_r (a continuous inverse:
-// the exact one jumps by delta_r - delta_l at w = 0 and chatters on sensor noise).
+// the exact one jumps by delta_r - delta_l at w = 0 and chatters on sensor noise). Or, with a
+// hold margin m > 0, the exact inverse stays on the branch of the reference's own demand
+// x_d''' - f_hat(x_d) while u = delta + w / b is no more than m inside that branch's edge: at a
+// hold the feedback's noise then moves u through the edge the reference needs instead of across
+// the dead zone to the other one, where an edge the model puts wrong makes a relay of the valve.
 // Plain values; allocation-free and noexcept after construction.
 
 #include "ehagp/control/reference_sample.hpp"
@@ -21,8 +25,9 @@ namespace ehagp {
 
 class ModelFeedforward {
  public:
-  // nominal validated by the caller; blend_width_m_s3 = w_0 >= 0 (0: the exact, discontinuous inverse).
-  ModelFeedforward(const EhaParams& nominal, double blend_width_m_s3);
+  // nominal validated by the caller; blend_width_m_s3 = w_0 >= 0 (0: the exact, discontinuous inverse);
+  // hold_margin_V = m >= 0, for the exact inverse only (0: the jump at w = 0).
+  ModelFeedforward(const EhaParams& nominal, double blend_width_m_s3, double hold_margin_V = 0.0);
 
   // The input gains b_l, b_r at the reference's load pressure, m/(s^3 V).
   struct Gains {
@@ -40,10 +45,11 @@ class ModelFeedforward {
     double left = 0.0;
     double right = 0.0;
   };
-  // u with B(u; x_d) = w outside the blend, continuous inside it, V; the second with the edges at
-  // delta_l + shift.left and delta_r + shift.right.
+  // u with B(u; x_d) = w outside the blend, continuous inside it, V; with the edges at delta_l + shift.left and
+  // delta_r + shift.right; reference_branch: the sign of x_d''' - f_hat(x_d) (+1, -1; 0: none), which the hold
+  // margin keeps.
   double inverse(double w, const Gains& g) const noexcept;
-  double inverse(double w, const Gains& g, EdgeShift shift) const noexcept;
+  double inverse(double w, const Gains& g, EdgeShift shift, int reference_branch = 0) const noexcept;
 
  private:
   LinearCoefficients a_;
@@ -57,6 +63,7 @@ class ModelFeedforward {
   double damping_;          // B / (Ap rho)
   double stiffness_;        // K / (Ap rho)
   double blend_;            // w_0, m/s^3
+  double hold_margin_;      // m, V
 };
 
 }  // namespace ehagp

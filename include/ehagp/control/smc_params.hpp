@@ -27,6 +27,8 @@ struct SmcParams {
   // and u = B^-1(w) through the nominal dead zone (model_feedforward.hpp, docs/envelope.md).
   FeedforwardKind feedforward = FeedforwardKind::kNone;
   double deadzone_blend_m_s3 = 0.0;  // w_0 of the continuous dead-zone inverse, m/s^3, >= 0 (0 = exact)
+  // The exact inverse's hold margin m, V, >= 0 (model_feedforward.hpp; 0: the jump at w = 0; not with a blend).
+  double deadzone_hold_margin_V = 0.0;
   // kModelInverse (and the servo loops p-ff, pid-ff): the feed-forward's reference taken this many ticks
   // ahead (0.5: the middle of the zero-order hold, whose delay is Tc/2), >= 0. 0: at the sample's time.
   double feedforward_lead_ticks = 0.0;

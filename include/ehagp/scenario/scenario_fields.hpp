@@ -110,6 +110,9 @@ void visit_scenario_fields(Scenario& s, Visitor&& v) {
     "none (the paper) | model-inverse: f_hat = -a^T x_d from [nominal] on the reference, u through its dead-zone inverse");
   v("controller", "deadzone_blend_m_s3", smc.deadzone_blend_m_s3,
     "w_0: the dead-zone inverse blends linearly for |w| < w_0, m/s^3, >= 0 (0 = exact; model-inverse)");
+  v("controller", "deadzone_hold_margin_V", smc.deadzone_hold_margin_V,
+    "the exact dead-zone inverse stays on the reference's branch while u is at most this far inside that branch's "
+    "edge, V, >= 0 (0: it jumps to the other edge when w changes sign; model-inverse, not with deadzone_blend_m_s3)");
   v("controller", "feedforward_lead_ticks", smc.feedforward_lead_ticks,
     "the feed-forward's reference (model-inverse; p-ff, pid-ff) this many ticks ahead, >= 0 (0.5: the middle of the zero-order hold)");
   v("controller", "differentiate", smc.differentiate,
