@@ -57,8 +57,9 @@ THROUGHPUT_SETTINGS = {
 
 # Dask's client records for its dashboard the source of the code that calls each submit: inspect.getsource of the
 # first frame outside dask and distributed, here the submit() below, which tells a dashboard's reader nothing. It
-# cost ~35 ms before a process's first task could go (inspect scanned all ~1 000 modules once) and ~0.1 ms a task
-# after it (docs/benchmarks.md, round eight). Matching every module, it records "<Code not available>" at once.
+# cost 25-35 ms before a process's first task could go (inspect resolved the paths of all ~1 000 modules once)
+# and ~0.1 ms a task after it (docs/benchmarks.md, round eight). Matching every module, it records
+# "<Code not available>" at once.
 NO_SUBMITTING_CODE = {"distributed.diagnostics.computations.ignore-modules": [".*"]}
 
 

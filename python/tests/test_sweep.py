@@ -143,7 +143,7 @@ def test_dask_batches_the_runs_and_streams_rows_in_the_plans_order(tmp_path, spe
         on_workers = client.run(lambda: {k: dask.config.get(k) for k in settings})
         assert list(on_workers.values()) == [settings, settings]
         r = ehagp.sweep(spec, client=client, out=out, progress=progress)
-        # Dask records the code that submits each task for its dashboard (inspect.getsource: ~35 ms on a process's
+        # Dask records the code that submits each task for its dashboard (inspect.getsource: 25-35 ms on a process's
         # first task); for ehagp's own submit it records none (_dask_sweep.NO_SUBMITTING_CODE).
         codes = client.run_on_scheduler(lambda dask_scheduler: [sorted(c.code) for c in dask_scheduler.computations])
         assert codes and all(c == ["<Code not available>"] for c in codes), codes
