@@ -125,7 +125,8 @@ Scenario envelope_scenario(const Scenario& base, const std::string& name, double
   c.gp.basis = GpBasis::kValve;
   c.gp.basis_residual_gp = true;
   c.gp.basis_edges_in_inverse = true;  // each branch's learned edge in the inverse (docs/envelope.md design item 8)
-  c.smc.deadzone_hold_margin_V = kEnvelopeHoldMarginV;  // the reference's branch kept at holds (design item 9)
+  // The reference's branch kept at holds (design item 9), a share of the model's dead zone.
+  c.smc.deadzone_hold_margin_V = kEnvelopeHoldMarginShare * (c.nominal.deadzone_right_V - c.nominal.deadzone_left_V);
   c.gp.basis_noise_std = kEnvelopeBasisNoiseStd;
   c.gp.basis_prior_std = kEnvelopeBasisPriorStd;
   c.gp.basis_drift = kEnvelopeBasisDrift;

@@ -106,9 +106,11 @@ inline constexpr double kEnvelopeMinimumLayer = 0.01;
 inline constexpr double kEnvelopeBasisNoiseStd = 500.0;
 inline constexpr double kEnvelopeBasisPriorStd = 0.3;
 inline constexpr double kEnvelopeBasisDrift = 0.01;
-// The dead-zone inverse's hold margin, V (docs/envelope.md design item 9): above the feedback's noise in u at a hold
-// at every rate (0.05 V leaves the narrower dead zone's steps chattering at 100 Hz), 5 % of the model's dead zone.
-inline constexpr double kEnvelopeHoldMarginV = 0.1;
+// The dead-zone inverse's hold margin as a share of the [nominal] dead zone's width (docs/envelope.md design item 9):
+// the relay it stops jumps by that width, so a valve without a dead zone needs none. On the paper's 2 V dead zone
+// 0.1 V, above the feedback's noise in u at a hold at every rate (0.05 V leaves the narrower valve's holds relaying
+// at 100 Hz).
+inline constexpr double kEnvelopeHoldMarginShare = 0.05;
 // The gains scheduled on the error (controller.gain_floor, error_gain_schedule.hpp): down to 0.3 x lambda and omega_s
 // where the error stays within the sensor's noise std (full_gain_error_m = sqrt(q^2/12 + sigma^2)), the full gains
 // past it. Measured at 1 kHz (docs/envelope.md, session 10): the nominal plant's error 0.38-0.41 -> 0.14-0.20 um
