@@ -29,6 +29,11 @@ std::vector<std::string> cosine(double f_hz, double share) {
           "trajectory.period_s=" + std::to_string(1.0 / f_hz), "simulation.duration_s=" + std::to_string(duration)};
 }
 
+// The grid's 10 mm step: smoothed over 2.5 s from t = 1 s, held to 6 s.
+const std::vector<std::string> kStep10mm{"trajectory.kind=step",      "trajectory.amplitude_m=0.01",
+                                         "trajectory.offset_m=0",     "trajectory.start_time_s=1",
+                                         "trajectory.rise_time_s=2.5", "simulation.duration_s=6"};
+
 struct Result {
   bool diverged;
   double steady_rms_m;
@@ -93,10 +98,7 @@ TEST(EnvelopeScenario, TheObserverOnTheTrackingErrorTracksAt3Hz) {
 // hold is no longer part of it). With its GP on what d* leaves (controller.oracle_learns, the envelope
 // scenario's default) it is within 1.1x, on the step and on the cosines.
 TEST(EnvelopeScenario, TheOracleBoundsTheLearnedLaw) {
-  const std::vector<std::string> step{"trajectory.kind=step", "trajectory.amplitude_m=0.01", "trajectory.offset_m=0",
-                                      "trajectory.start_time_s=1", "trajectory.rise_time_s=2.5",
-                                      "simulation.duration_s=6"};
-  const std::vector<std::vector<std::string>> references{join(step, kMismatch), join(cosine(1.0, 0.5), kMismatch),
+  const std::vector<std::vector<std::string>> references{join(kStep10mm, kMismatch), join(cosine(1.0, 0.5), kMismatch),
                                                          cosine(0.3, 0.5)};
   for (std::size_t i = 0; i < references.size(); ++i) {
     const std::vector<std::string>& sets = references[i];
@@ -161,10 +163,8 @@ TEST(EnvelopeScenario, TheLearnedEdgesInTheInverseTrackADeadZoneNarrowerThanTheM
 // branch's edge lands past its true edge, a relay (the 10 mm step's hold 3.1 um, behind the tuned baseline's 2.0).
 // The hold margin keeps the reference's branch through the edge instead (docs/envelope.md design item 9): 0.21 um.
 TEST(EnvelopeScenario, TheHoldMarginStopsTheRelayOfADeadZoneNarrowerThanTheModels) {
-  const std::vector<std::string> narrow_step{"plant.deadzone_left_V=-0.88", "plant.deadzone_right_V=0.72",
-                                             "trajectory.kind=step",        "trajectory.amplitude_m=0.01",
-                                             "trajectory.offset_m=0",       "trajectory.start_time_s=1",
-                                             "trajectory.rise_time_s=2.5",  "simulation.duration_s=6"};
+  const std::vector<std::string> narrow_step =
+      join(kStep10mm, {"plant.deadzone_left_V=-0.88", "plant.deadzone_right_V=0.72"});
   const auto [held, jumping] = shipped_and_changed(narrow_step, "controller.deadzone_hold_margin_V=0");
   ASSERT_FALSE(held.diverged);
   EXPECT_LT(held.steady_rms_m, 0.25 * jumping.steady_rms_m) << "without the margin " << jumping.steady_rms_m << " m";
