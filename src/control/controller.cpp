@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "ehagp/common/field_error.hpp"
+#include "ehagp/common/sign.hpp"
 #include "ehagp/common/text.hpp"
 #include "ehagp/common/validate.hpp"
 #include "ehagp/control/calibrated_gain.hpp"
@@ -452,7 +453,7 @@ ControlOutput SmcController::step(const TickInput& in) noexcept {
   // The feedback part of w, for the feedback-error label: on the label's own observer's errors if it has one.
   const std::array<double, 3> label_e = label_differentiator_ ? label_errors(out.ref) : std::array{e, e_dot, e_ddot};
   const double feedback = feedback_of(label_e, diag.kappa, diag.phi, g);
-  const int reference_branch = r_hat > 0.0 ? 1 : (r_hat < 0.0 ? -1 : 0);  // the branch the hold margin keeps
+  const int reference_branch = static_cast<int>(sign_of(r_hat));  // the branch the hold margin keeps
   double u = 0.0;
   if (basis_edges_ != nullptr) {
     // gp.basis_edges_in_inverse: d_hat carries the basis's edge error on r_hat's branch (h[1] or h[3]); without it

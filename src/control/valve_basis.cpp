@@ -1,5 +1,7 @@
 #include "ehagp/control/valve_basis.hpp"
 
+#include "ehagp/common/sign.hpp"
+
 namespace ehagp {
 
 ValveBasis::ValveBasis(const EhaParams& nominal) {
@@ -16,12 +18,6 @@ std::array<double, kValveBasisSize> ValveBasis::operator()(const ReferenceSample
   if (r_hat < 0.0) return {0.0, 0.0, r_hat, -gains.left, 0.0, h_beta};
   return {};
 }
-
-namespace {
-
-double sign_of(double x) noexcept { return x > 0.0 ? 1.0 : (x < 0.0 ? -1.0 : 0.0); }
-
-}  // namespace
 
 std::array<double, kValveBasisSize * kValveBasisSize> valve_prior_covariance(const EhaParams& nominal, double gain_std,
                                                                              double spool_share) noexcept {

@@ -3,13 +3,12 @@
 #include <algorithm>
 #include <cmath>
 
+#include "ehagp/common/sign.hpp"
 #include "ehagp/estimate/levant_coefficients.hpp"
 #include "taylor_flow.hpp"
 
 namespace ehagp {
 namespace {
-
-double sign_of(double v) noexcept { return v > 0.0 ? 1.0 : (v < 0.0 ? -1.0 : 0.0); }
 
 // Positive root w of w^(n+1) + a w^n = q (q > 0, a >= 0): |s| = w^(n+1) solves
 // |s| + a |s|^(n/(n+1)) = q. The left side is increasing and convex in w, so
